@@ -16,6 +16,17 @@ FlightStack::FlightStack(const FlightStackParams& params)
   if (imu_per_filter_step_ < 1 || std::abs(ratio - imu_per_filter_step_) > 1e-9) {
     throw std::invalid_argument("filter_rate_hz must divide the IMU rate");
   }
+  if (params.vision.enabled) vision_ = std::make_unique<VisualNavigation>(params.vision);
+}
+
+void FlightStack::OnImage(const msgs::Image& image) {
+  ++frames_seen_;
+  if (!vision_) return;
+  vision_->OnFrame(image, estimator_, gps_fix_);
+  if (!estimator_.initialized()) return;
+  const Eigen::Vector3d w = estimate_.w_WB_B;  // the rate loops keep the newest gyro
+  estimate_ = estimator_.Estimate();
+  estimate_.w_WB_B = w;
 }
 
 void FlightStack::OnImu(const msgs::ImuSample& imu) {
@@ -59,7 +70,9 @@ void FlightStack::RunAutopilot(msgs::TimeNs t) {
   for (double p : motors_.power) thrust_ratio += p * p;
   const double hover = params_.gains.stabiliser.hover_power;
   thrust_ratio /= msgs::kMotorCount * hover * hover;
-  const MissionOutput& out = mission_.Update(estimate_, {gps_fix_, rc_link_, thrust_ratio < 0.5}, t, dt);
+  const bool spoofed = vision_ && vision_->spoofing_detected();
+  const MissionOutput& out =
+      mission_.Update(estimate_, {gps_fix_ && !spoofed, rc_link_, thrust_ratio < 0.5, spoofed}, t, dt);
   // On the ground before the climb and after touchdown, the vehicle stands still.
   estimator_.SetStationary(!out.motors_enabled);
   autopilot_.SetDestination(out.destination_W);

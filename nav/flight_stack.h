@@ -2,6 +2,7 @@
 // Everything that runs on the drone, wired together: the estimator, the mission, the
 // point-to-point autopilot and the stabiliser. It is fed sensor messages (in delivery
 // order) and asked for motor commands at the control rates; it never sees truth.
+#include <memory>
 #include <vector>
 
 #include "nav/control/gain_profile.h"
@@ -9,6 +10,7 @@
 #include "nav/control/stabiliser.h"
 #include "nav/estimation/estimator.h"
 #include "nav/mission/mission.h"
+#include "nav/visual_navigation.h"
 #include "rig/msgs/control.h"
 #include "rig/msgs/estimate.h"
 #include "rig/msgs/image.h"
@@ -21,6 +23,7 @@ struct FlightStackParams {
   EstimatorParams estimator;
   GainProfile gains = TunedGains();
   MissionParams mission;
+  VisualNavigationParams vision;  // off unless the rig turns it on with the camera
   // The filter propagates at this rate on the mean of the IMU samples in between (PX4's
   // EKF2 does the same): covariance propagation at 1 kHz would cost more than the
   // physics. Must divide the IMU rate. (0, imu rate]
@@ -39,10 +42,12 @@ class FlightStack {
   void OnBaro(const msgs::BaroSample& baro) { estimator_.OnBaro(baro); }
   void OnGps(const msgs::GpsFix& fix);
   void OnRc(const msgs::RcFrame& rc) { rc_link_ = rc.link_ok; }
-  // /drone/camera/1. The vision pipeline (mapping, localisation) is not in this stack
-  // yet: frames are counted, not used.
-  void OnImage(const msgs::Image& image) { ++frames_seen_; last_frame_t_ = image.t_sample; }
+  // /drone/camera/1: mapping while the GPS is good, map fixes and odometry once it is not.
+  void OnImage(const msgs::Image& image);
   std::int64_t frames_seen() const { return frames_seen_; }
+  // The camera's part; null when params.vision.enabled is false.
+  const VisualNavigation* vision() const { return vision_.get(); }
+  VisualNavigation* vision() { return vision_.get(); }
 
   // The mission and the point-to-point autopilot; call at gains.autopilot.rate_hz.
   void RunAutopilot(msgs::TimeNs t);
@@ -63,6 +68,7 @@ class FlightStack {
   Mission mission_;
   PtpAutopilot autopilot_;
   Stabiliser stabiliser_;
+  std::unique_ptr<VisualNavigation> vision_;
   msgs::NavEstimate estimate_;
   msgs::AttitudeHeightCommand control_;
   msgs::MotorCommand motors_;
@@ -70,7 +76,6 @@ class FlightStack {
   int imu_accumulated_ = 0;
   msgs::ImuSample imu_sum_;
   std::int64_t frames_seen_ = 0;
-  msgs::TimeNs last_frame_t_ = 0;
   bool gps_fix_ = false;
   bool rc_link_ = false;
   msgs::TimeNs initialized_at_ = -1;

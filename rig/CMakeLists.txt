@@ -16,13 +16,7 @@ boomerang_library(boomerang_rig_core
   SOURCES clock.cpp rate.cpp state_hash.cpp
   LINKS boomerang_msgs)
 
-# Scenario files -> Params (the only place YAML meets the modules' Params).
-boomerang_library(boomerang_scenario
-  SOURCES config/scenario_config.cpp config/physics_config.cpp config/sensors_config.cpp config/nav_config.cpp
-  LINKS boomerang_config boomerang_render_config boomerang_physics boomerang_sensors boomerang_nav)
-
-# The trial loop, recording, metrics and reports: the only code that sees both truth
-# and the nav stack.
+# Without EGL there is no renderer (and no camera: asking for one is a clear error).
 if(BOOMERANG_WITH_EGL)
   set(BOOMERANG_CAMERA_TASK camera_task.cpp)
   set(BOOMERANG_RENDER_LIB boomerang_render)
@@ -30,6 +24,16 @@ else()
   set(BOOMERANG_CAMERA_TASK camera_task_unavailable.cpp)
   set(BOOMERANG_RENDER_LIB "")
 endif()
+
+# Scenario files -> Params (the only place YAML meets the modules' Params). It uses the
+# renderer's camera model to give the nav its camera intrinsics.
+boomerang_library(boomerang_scenario
+  SOURCES config/scenario_config.cpp config/physics_config.cpp config/sensors_config.cpp config/nav_config.cpp
+  LINKS boomerang_config boomerang_render_config boomerang_physics boomerang_sensors boomerang_nav ${BOOMERANG_RENDER_LIB})
+target_compile_definitions(boomerang_scenario PRIVATE BOOMERANG_WITH_EGL=$<BOOL:${BOOMERANG_WITH_EGL}>)
+
+# The trial loop, recording, metrics and reports: the only code that sees both truth
+# and the nav stack.
 boomerang_library(boomerang_rig
   SOURCES trial.cpp ${BOOMERANG_CAMERA_TASK} flight_metrics.cpp flight_outputs.cpp trajectory_recorder.cpp trajectory_plot.cpp plot_axes.cpp
   LINKS boomerang_rig_core boomerang_scenario boomerang_physics boomerang_sensors boomerang_nav ${BOOMERANG_RENDER_LIB}

@@ -75,7 +75,8 @@ void FlightMetrics::Observe(const FlightSample& s) {
 
   // GPS loss: localisation error while the fix is gone.
   if (s.gps_fix) had_fix_ = true;
-  if (had_fix_ && !s.gps_fix && !lost_fix_) {
+  // Without GPS from the start, it counts as lost from the take-off on.
+  if (!s.gps_fix && !lost_fix_ && (had_fix_ || flying_mode)) {
     lost_fix_ = true;
     lost_at_s_ = t;
     lost_at_ = s.p_true;

@@ -61,6 +61,8 @@ void WriteFlightOutputs(const std::string& dir, const Scenario& scenario, const 
   WriteTrajectoryCsv(dir + "/trajectory.csv", r.trajectory);
   PlotAnnotations notes;
   notes.title = "(" + r.scenario + ", seed " + std::to_string(r.seed) + ", " + r.outcome + ")";
+  notes.home_W = r.home_W;
+  notes.map_points_W = r.map_points_W;
   notes.jammer = scenario.jammer.enabled;
   notes.jammer_center_W = scenario.jammer.center_W;
   notes.jammer_radius_m = scenario.jammer.radius_m;

@@ -103,8 +103,12 @@ void PlotAxes::Marker(double x, double y, const cv::Scalar& color, int marker, i
 }
 
 void PlotAxes::Circle(double x, double y, double radius, const cv::Scalar& color) {
+  // Drawn inside the plotting rectangle only (a circle larger than the axes is clipped).
   const cv::Point2d c = ToPixel(x, y), e = ToPixel(x + radius, y);
-  cv::circle(canvas_, {static_cast<int>(c.x), static_cast<int>(c.y)}, static_cast<int>(std::abs(e.x - c.x)), color, 1,
+  cv::Mat inner = canvas_(plot_);
+  const double r = std::abs(e.x - c.x);
+  if (r > 1e6) return;
+  cv::circle(inner, {static_cast<int>(c.x) - plot_.x, static_cast<int>(c.y) - plot_.y}, static_cast<int>(r), color, 1,
              cv::LINE_AA);
 }
 

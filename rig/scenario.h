@@ -37,6 +37,10 @@ struct CameraSetup {
   bool enabled = false;
   std::string file;  // the camera YAML it came from
   render::CameraParams params;
+  // No frames reach the nav from blackout_start_s for blackout_duration_s (a failed
+  // link or a lens covered): the nav must bridge it on inertial dead reckoning. s, >= 0.
+  double blackout_start_s = 0.0;
+  double blackout_duration_s = 0.0;
 };
 
 struct RecordParams {

@@ -31,9 +31,9 @@ std::int64_t LatencyTicks(msgs::TimeNs latency_ns, msgs::TimeNs tick_ns) {
 }  // namespace
 
 struct Trial::Impl {
-  Impl(const Scenario& s, std::uint64_t seed, TrialOptions opt)
+  Impl(const Scenario& s, std::uint64_t trial_seed, TrialOptions opt)
       : scenario(s),
-        seed(seed),
+        seed(trial_seed),
         options(opt),
         clock(s.physics_rate_hz),
         world(s.airframe, s.environment, clock.dt_s(), Rng::Stream(seed, "turbulence"),
@@ -68,6 +68,18 @@ struct Trial::Impl {
       camera_rate = TaskRate("camera", s.camera.params.rate_hz, s.physics_rate_hz);
     }
     if (options.record_trajectory) recorder.Reserve(static_cast<std::size_t>(s.duration_s * s.record.rate_hz) + 1);
+    blackout_start = msgs::FromSeconds(s.camera.blackout_start_s);
+    blackout_end = blackout_start + msgs::FromSeconds(s.camera.blackout_duration_s);
+    if (!options.map_in.empty()) {
+      if (!stack.vision()) throw std::invalid_argument("--map-in: the scenario's camera is off, so the nav has no map to load into");
+      stack.vision()->SetMap(nav::GridMap::Load(options.map_in));
+    }
+  }
+
+  // The nav frame is the GPS's ENU once it has had a fix; before (or without) one it is
+  // centred on the take-off point.
+  Eigen::Vector2d NavToWorld() const {
+    return stack.estimator().frame_from_gps() ? Eigen::Vector2d::Zero() : Eigen::Vector2d(home_W.head<2>());
   }
 
   void HashTruth(const physics::Truth& tr) {
@@ -94,9 +106,10 @@ struct Trial::Impl {
     fs.t = tr.t;
     fs.p_true = tr.p_WB - home_W;
     fs.v_true = tr.v_WB;
-    // The nav frame is the GPS's ENU frame horizontally, height above take-off vertically.
-    const Eigen::Vector3d est_W(est.p_WB.x(), est.p_WB.y(), est.p_WB.z() + home_W.z());
-    const Eigen::Vector3d destination_W(destination.x(), destination.y(), destination.z() + home_W.z());
+    // The nav frame horizontally (see NavToWorld), height above take-off vertically.
+    const Eigen::Vector2d o = NavToWorld();
+    const Eigen::Vector3d est_W(est.p_WB.x() + o.x(), est.p_WB.y() + o.y(), est.p_WB.z() + home_W.z());
+    const Eigen::Vector3d destination_W(destination.x() + o.x(), destination.y() + o.y(), destination.z() + home_W.z());
     fs.p_est = est_W - home_W;
     // What the mission asks for, relative to the take-off point the nav believes in, is
     // judged against the true take-off point: the user asked for "10 m above home".
@@ -132,7 +145,10 @@ struct Trial::Impl {
     if (rc_rate.Due(tick)) rc_topic.Publish(rc.Sample(tr, jammer.JamsRc(tr.p_WB, t), false), tick);
 
     // 3 camera: the frame shares the task's buffer; it is delivered this same tick.
-    if (camera && camera_rate.Due(tick)) camera_topic.Publish(camera->Capture(tr), tick);
+    // A blackout: no frame is taken, none reaches the nav.
+    if (camera && camera_rate.Due(tick) && !(t >= blackout_start && t < blackout_end)) {
+      camera_topic.Publish(camera->Capture(tr), tick);
+    }
 
     // 4 nav: messages in a fixed topic order, then the control tasks due.
     imu_topic.Deliver(tick, [this](const msgs::ImuSample& m) { stack.OnImu(m); });
@@ -184,6 +200,7 @@ struct Trial::Impl {
     result.sim_time_s = msgs::ToSeconds(tr.t);
     result.ticks = clock.tick();
     result.home_error_m = (tr.p_WB - home_W).head<2>().norm();
+    result.home_W = home_W.head<2>();
     result.metrics = metrics.Summary();
     result.events = stack.mission().events();
     if (options.record_trajectory) result.trajectory = recorder.rows();
@@ -192,7 +209,42 @@ struct Trial::Impl {
       result.camera_backend = camera->backend_name();
       result.video_path = camera->video_path();
     }
+    if (const nav::VisualNavigation* vision = stack.vision()) AddVisionMetrics(*vision);
     return result;
+  }
+
+  void AddVisionMetrics(const nav::VisualNavigation& vision) {
+    const nav::VisualNavigationStats& st = vision.stats();
+    nlohmann::json& m = result.metrics;
+    // Of the frames taken in flight with no (trusted) GPS, those with a map fix the
+    // filter took.
+    m["fix_rate"] = st.frames_without_gps > 0
+                        ? std::round(1e4 * static_cast<double>(st.fixes_without_gps) / st.frames_without_gps) / 1e4
+                        : 0.0;
+    m["frames_without_gps"] = st.frames_without_gps;
+    m["map_fixes"] = st.map_fixes;
+    m["map_fixes_refused"] = st.map_fixes_refused;
+    m["filter_refusals"] = st.filter_refusals;
+    m["position_resets"] = st.resets;
+    m["odometry_fixes"] = st.odometry_fixes;
+    if (st.spoof_detected_at_s >= 0.0) m["spoof_detected_at_s"] = st.spoof_detected_at_s;
+    const nav::GridMapStats ms = vision.map().Stats();
+    m["map_cells"] = ms.cells;
+    m["map_points"] = ms.points;
+    m["map_bytes"] = ms.bytes;
+    // From the turn home (jam detected) to touchdown.
+    double jam_t = -1.0, landed_t = -1.0;
+    for (const nav::MissionEvent& e : stack.mission().events()) {
+      if (e.to == msgs::NavState::kReturn && jam_t < 0.0) jam_t = msgs::ToSeconds(e.t);
+      if (e.to == msgs::NavState::kLanded) landed_t = msgs::ToSeconds(e.t);
+    }
+    if (jam_t >= 0.0 && landed_t >= jam_t) m["time_to_home_s"] = std::round(1e3 * (landed_t - jam_t)) / 1e3;
+    const Eigen::Vector2d o = NavToWorld();
+    result.map_points_W.reserve(ms.points);
+    for (const auto& [key, cell] : vision.map().cells()) {
+      for (const nav::MapPoint& p : cell) result.map_points_W.push_back(p.p_W + o);
+    }
+    if (!options.map_out.empty()) vision.map().Save(options.map_out);
   }
 
   const Scenario scenario;  // a copy: a trial never depends on its caller keeping the scenario alive
@@ -217,6 +269,7 @@ struct Trial::Impl {
   Topic<msgs::Image> camera_topic{msgs::topics::kCamera, 0, 4};
   std::unique_ptr<CameraTask> camera;
   TaskRate camera_rate;
+  msgs::TimeNs blackout_start = 0, blackout_end = 0;
   msgs::MotorCommand motors;
   std::int64_t end_tick;
   Eigen::Vector3d home_W = Eigen::Vector3d::Zero();

@@ -23,6 +23,7 @@ struct TrialResult {
   std::string state_hash;      // hex of the truth hash over every tick
   double sim_time_s = 0.0;
   double home_error_m = 0.0;   // horizontal distance from take-off at the end
+  Eigen::Vector2d home_W = Eigen::Vector2d::Zero();  // the take-off point, world
   std::int64_t ticks = 0;
   nlohmann::json metrics;
   std::vector<nav::MissionEvent> events;
@@ -30,6 +31,7 @@ struct TrialResult {
   std::int64_t camera_frames = 0;
   std::string camera_backend;  // the EGL backend that drew them
   std::string video_path;      // where the video went, if one was asked for
+  std::vector<Eigen::Vector2d> map_points_W;  // the nav's ground map at the end, world frame
 };
 
 struct TrialOptions {
@@ -37,6 +39,10 @@ struct TrialOptions {
   // Write the camera stream here (.mp4, or .avi where no MP4 encoder exists); turns the
   // camera on even if the scenario has it off.
   std::string video_path;
+  // A ground map from an earlier flight (GridMap file) for the nav to start with, and
+  // where to save the nav's map at the end. Empty: none.
+  std::string map_in;
+  std::string map_out;
 };
 
 class Trial {

@@ -13,6 +13,8 @@ int RunFly(const FlyOptions& o) {
   const rig::Scenario scenario = rig::LoadScenario(o.scenario, o.overrides);
   const std::uint64_t seed = o.seed.value_or(scenario.seed);
   rig::TrialOptions options;
+  options.map_in = o.map_in;
+  options.map_out = o.map_out;
   if (o.video) {
     std::filesystem::create_directories(o.out_dir);
     options.video_path = o.out_dir + "/camera.mp4";

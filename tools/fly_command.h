@@ -13,6 +13,8 @@ struct FlyOptions {
   std::vector<std::string> overrides;
   bool quiet = false;
   bool video = false;  // write DIR/camera.mp4 (or .avi)
+  std::string map_in;   // start the nav with this ground map (GridMap file)
+  std::string map_out;  // save the nav's ground map here at the end
 };
 
 // `boomerang fly`: runs one trial and writes its outputs. Returns the exit code.

@@ -8,6 +8,7 @@
 
 #include "rig/config/config_node.h"
 #include "rig/rate.h"
+#include "nav/mapping/grid_map.h"
 #include "tools/bench_physics.h"
 #if BOOMERANG_WITH_EGL
 #include "render/input_error.h"
@@ -57,6 +58,8 @@ int main(int argc, char** argv) {
   fly_cmd->add_option("--set", fly.overrides, "override a scenario key: dotted.key=value (repeatable)");
   fly_cmd->add_flag("--quiet", fly.quiet, "print nothing on success");
   fly_cmd->add_flag("--video", fly.video, "write the camera stream to DIR/camera.mp4 (AVI where no MP4 encoder)");
+  fly_cmd->add_option("--map-in", fly.map_in, "start with this ground map (from --map-out of an earlier flight)");
+  fly_cmd->add_option("--map-out", fly.map_out, "save the nav's ground map to this file at the end");
 
   CLI::App* bench = app.add_subcommand("bench", "benchmarks (print JSON)");
   bench->require_subcommand(1);
@@ -128,6 +131,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return kBadInput;
 #endif
+  } catch (const boomerang::nav::MapFileError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kBadInput;
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "error: invalid parameter: %s\n", e.what());
     return kBadInput;

@@ -470,6 +470,36 @@ UpdateStatus Eskf::UpdatePosition2d(const Eigen::Vector2d& p_W, const Eigen::Mat
   return st;
 }
 
+UpdateStatus Eskf::ResetPosition2d(const Eigen::Vector2d& p_W, const Eigen::Matrix2d& cov, msgs::TimeNs t_sample) {
+  if (!initialized_ || !p_W.allFinite() || !cov.allFinite()) return UpdateStatus::kSkipped;
+  KinematicState past;
+  if (!StateAt(t_sample, &past)) return UpdateStatus::kSkipped;
+  const Vector3d dp(p_W.x() - past.p_W.x(), p_W.y() - past.p_W.y(), 0.0);
+  p_ += dp;
+  for (int i = kP; i < kP + 2; ++i) {
+    P_.row(i).setZero();
+    P_.col(i).setZero();
+  }
+  P_.block<2, 2>(kP, kP) = 0.5 * (cov + cov.transpose());
+  history_.Shift(dp, Vector3d::Zero(), Quaterniond::Identity());
+  ++counters_.position2d_resets;
+  return UpdateStatus::kReset;
+}
+
+UpdateStatus Eskf::UpdateVelocity2d(const Eigen::Vector2d& v_W, const Eigen::Matrix2d& cov, msgs::TimeNs t_sample) {
+  if (!initialized_ || !v_W.allFinite() || !cov.allFinite()) return UpdateStatus::kSkipped;
+  KinematicState past;
+  if (!StateAt(t_sample, &past)) return UpdateStatus::kSkipped;
+  const Eigen::Matrix<double, 2, 1> y = v_W - past.v_W.head<2>();
+  Eigen::Matrix<double, 2, kN> H = Eigen::Matrix<double, 2, kN>::Zero();
+  H.block<2, 2>(0, kV).setIdentity();
+  const Eigen::Matrix2d R = 0.5 * (cov + cov.transpose());
+  const UpdateStatus st = Correct<2>(y, H, R, params_.velocity2d_gate_chi2);
+  if (st == UpdateStatus::kAccepted) ++counters_.velocity2d_accepted;
+  if (st == UpdateStatus::kRejected) ++counters_.velocity2d_rejected;
+  return st;
+}
+
 UpdateStatus Eskf::UpdateYaw(double yaw_rad, double sigma_rad) { return UpdateYaw(yaw_rad, sigma_rad, t_); }
 
 UpdateStatus Eskf::UpdateYaw(double yaw_rad, double sigma_rad, msgs::TimeNs t_sample) {

@@ -68,9 +68,10 @@ struct EskfParams {
   double mag_inclination_tolerance_rad = 0.0;  // >= 0: reject a sample whose measured dip differs
                                                // from mag_inclination_rad by more (0 = off)
 
-  // --- Visual fixes (later: map localisation).
+  // --- Visual fixes (map localisation, visual odometry).
   double position2d_gate_chi2 = 13.82;    // > 0: 2 dof, 99.9 %
   double yaw_gate_chi2 = 10.83;           // > 0: 1 dof, 99.9 %
+  double velocity2d_gate_chi2 = 13.82;    // > 0: 2 dof, 99.9 %
 
   // --- Bookkeeping.
   double history_period_s = 0.005;        // (0, 0.1]: spacing of the state history for delayed
@@ -107,6 +108,9 @@ struct EskfCounters {
   std::int64_t mag_rejected = 0;
   std::int64_t position2d_accepted = 0;
   std::int64_t position2d_rejected = 0;
+  std::int64_t position2d_resets = 0;
+  std::int64_t velocity2d_accepted = 0;
+  std::int64_t velocity2d_rejected = 0;
   std::int64_t yaw_accepted = 0;
   std::int64_t yaw_rejected = 0;
   std::int64_t zero_velocity_updates = 0;
@@ -149,6 +153,14 @@ class Eskf {
   UpdateStatus UpdateMag(const msgs::MagSample& mag);
   // A horizontal position fix (visual localisation), cov in m^2.
   UpdateStatus UpdatePosition2d(const Eigen::Vector2d& p_W, const Eigen::Matrix2d& cov, msgs::TimeNs t_sample);
+  // Sets the horizontal position to a fix taken at t_sample (carried forward with the
+  // filter's motion since), forgetting the old one and its correlations: for a visual
+  // fix the gate keeps refusing after a long stretch on dead reckoning, or after the nav
+  // has caught the GPS lying.
+  UpdateStatus ResetPosition2d(const Eigen::Vector2d& p_W, const Eigen::Matrix2d& cov, msgs::TimeNs t_sample);
+  // A horizontal velocity fix (visual odometry: the mean over an interval, stamped at its
+  // middle), cov in (m/s)^2.
+  UpdateStatus UpdateVelocity2d(const Eigen::Vector2d& v_W, const Eigen::Matrix2d& cov, msgs::TimeNs t_sample);
   // A yaw fix (rad, ENU: x axis from east, counter-clockwise), at the filter time or at t_sample.
   UpdateStatus UpdateYaw(double yaw_rad, double sigma_rad);
   UpdateStatus UpdateYaw(double yaw_rad, double sigma_rad, msgs::TimeNs t_sample);

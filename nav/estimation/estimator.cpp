@@ -76,6 +76,7 @@ void Estimator::TryInitialize(msgs::TimeNs t) {
   }
   if (eskf_.Initialize(mean_imu, mean_mag, t, p0, sigma0)) {
     last_zupt_ = t;
+    frame_from_gps_ = params_.use_gps && gps_count_ > 0;
   } else {
     has_gps_height_offset_ = false;
     ResetInitWindow();
@@ -103,7 +104,7 @@ void Estimator::OnBaro(const msgs::BaroSample& baro) {
 
 void Estimator::OnGps(const msgs::GpsFix& fix) {
   t_latest_ = std::max(t_latest_, fix.t_sample);
-  if (!params_.use_gps || !fix.has_fix) return;
+  if (!params_.use_gps || !gps_trusted_ || !fix.has_fix) return;
   if (!eskf_.initialized()) {
     if (imu_count_ > 0) {
       ++gps_count_;
@@ -122,6 +123,8 @@ void Estimator::OnGps(const msgs::GpsFix& fix) {
     local.p_W.z() -= gps_height_offset_m_;
   }
   last_gps_result_ = eskf_.UpdateGps(local);
+  frame_from_gps_ = frame_from_gps_ || last_gps_result_.position == UpdateStatus::kAccepted ||
+                    last_gps_result_.position == UpdateStatus::kReset;
 }
 
 msgs::NavEstimate Estimator::Estimate() const {

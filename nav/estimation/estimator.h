@@ -43,6 +43,12 @@ class Estimator {
   // updates every zupt_period_s keep the estimate from drifting. Off by default.
   void SetStationary(bool stationary) { stationary_ = stationary; }
   bool stationary() const { return stationary_; }
+  // Off once the nav has caught the GPS lying (spoofing): its fixes are then ignored.
+  void SetGpsTrusted(bool trusted) { gps_trusted_ = trusted; }
+  bool gps_trusted() const { return gps_trusted_; }
+  // The horizontal frame: the GPS's ENU once a fix has been fused (or started the
+  // filter); until then the take-off point is the origin (the first picture's frame).
+  bool frame_from_gps() const { return frame_from_gps_; }
 
   // Before initialisation: a default estimate at the latest message time, position_valid false.
   msgs::NavEstimate Estimate() const;
@@ -81,6 +87,8 @@ class Estimator {
   bool has_gps_height_offset_ = false;
   double gps_height_offset_m_ = 0.0;
   bool stationary_ = false;
+  bool gps_trusted_ = true;
+  bool frame_from_gps_ = false;
   msgs::TimeNs last_zupt_ = 0;
   GpsUpdateResult last_gps_result_;
 };

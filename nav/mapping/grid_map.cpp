@@ -12,7 +12,7 @@ namespace boomerang::nav {
 namespace {
 
 constexpr std::array<char, 8> kMagic = {'B', 'M', 'R', 'G', 'M', 'A', 'P', '\0'};
-constexpr std::size_t kPointBytes = 8 + 8 + 32 + 4 + 4;
+constexpr std::size_t kPointBytes = 8 + 8 + 32 + 4 + 4 + 4;
 
 int Hamming(const std::array<std::uint8_t, 32>& a, const std::array<std::uint8_t, 32>& b) {
   int bits = 0;
@@ -174,6 +174,7 @@ GridMap::InsertResult GridMap::Insert(const MapPoint& point) {
   merged.p_W = (merged.p_W * n_old + point.p_W * n_new) / (n_old + n_new);
   merged.times_seen += point.times_seen;
   merged.strength = std::max(merged.strength, point.strength);
+  merged.first_frame = std::min(merged.first_frame, point.first_frame);
   const CellKey old_key = KeyOf((*best_cell)[best_index].p_W);
   if (KeyOf(merged.p_W) == old_key) {
     (*best_cell)[best_index] = merged;
@@ -240,6 +241,7 @@ std::vector<std::uint8_t> GridMap::Serialise() const {
       w.Bytes(p.descriptor.data(), p.descriptor.size());
       w.F32(p.strength);
       w.U32(p.times_seen);
+      w.U32(p.first_frame);
     }
   }
   w.U64(Fnv1a64(bytes.data(), bytes.size()));
@@ -293,6 +295,7 @@ GridMap GridMap::Deserialise(const std::vector<std::uint8_t>& bytes, const std::
       r.Bytes(p.descriptor.data(), p.descriptor.size(), "points");
       p.strength = r.F32("points");
       p.times_seen = r.U32("points");
+      p.first_frame = r.U32("points");
       if (!(map.KeyOf(p.p_W) == key)) r.Fail("a point lies outside its cell");
     }
     map.points_ += n;

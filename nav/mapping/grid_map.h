@@ -19,6 +19,10 @@ struct MapPoint {
   std::array<std::uint8_t, 32> descriptor{};      // ORB
   float strength = 0.0f;                          // detector response (larger = stronger)
   std::uint32_t times_seen = 1;                   // observations merged into this point
+  // The mapper's frame counter when the point was first seen: localisation can skip
+  // points younger than a few seconds (matching a frame against what the frame before it
+  // just put there would be odometry posing as an absolute fix).
+  std::uint32_t first_frame = 0;
 };
 
 struct GridMapParams {
@@ -54,14 +58,14 @@ class GridMap {
   };
   enum class InsertResult { kAdded, kMerged, kDropped };
 
-  static constexpr std::uint32_t kFileVersion = 1;
+  static constexpr std::uint32_t kFileVersion = 2;  // 2: MapPoint::first_frame
 
   // Throws std::invalid_argument for params out of range.
   explicit GridMap(const GridMapParams& params = {});
 
   // Merges `point` into the best match (smallest Hamming distance, then nearest) within
   // merge_radius_m and merge_max_hamming: running mean of the positions weighted by
-  // times_seen, times_seen summed, strength the larger. Else adds it. kDropped: the cell
+  // times_seen, times_seen summed, strength the larger, first_frame the earlier. Else adds it. kDropped: the cell
   // was full and the new point was its weakest.
   InsertResult Insert(const MapPoint& point);
 

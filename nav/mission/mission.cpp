@@ -46,26 +46,47 @@ void Mission::StartDescent(const msgs::NavEstimate& est, msgs::TimeNs t, std::st
   Transition(NavState::kDescend, t, std::move(reason));
 }
 
+void Mission::StartReturn(const msgs::NavEstimate& est, msgs::TimeNs t, std::string reason) {
+  const double height = std::max(out_.destination_W.z(), est.p_WB.z());
+  return_path_.clear();
+  if (params_.return_route == ReturnRoute::kRetrace) {
+    // The waypoints reached so far, last first, at the return height.
+    const std::size_t passed = std::min(waypoint_, params_.route.size());
+    for (std::size_t i = passed; i-- > 0;) {
+      const Eigen::Vector3d w = params_.route[i].p_W;
+      return_path_.push_back(FromHome(Eigen::Vector3d(w.x(), w.y(), height)));
+    }
+  }
+  return_path_.push_back(FromHome(Eigen::Vector3d(0.0, 0.0, height)));
+  return_index_ = 0;
+  home_reached_t_ = -1;
+  FlyTo(return_path_[0]);
+  Transition(NavState::kReturn, t, std::move(reason));
+}
+
 void Mission::DetectJamming(const LinkState& link, const msgs::NavEstimate& est, msgs::TimeNs t) {
   if (jammed_) return;
-  if (link.gps_fix || link.rc_link) {
+  if (link.gps_spoofed) {
+    links_lost_since_ = t - msgs::FromSeconds(params_.jam_confirm_s);
+  } else if (link.gps_fix || link.rc_link) {
     links_lost_since_ = -1;
     return;
   }
   if (links_lost_since_ < 0) links_lost_since_ = t;
   if (msgs::ToSeconds(t - links_lost_since_) < params_.jam_confirm_s) return;
   jammed_ = true;
+  const char* what = link.gps_spoofed ? "GPS spoofed" : "GPS and RC lost";
   switch (params_.on_jam) {
     case JamAction::kContinue:
       break;
     case JamAction::kHold:
       FlyTo(Eigen::Vector3d(est.p_WB.x(), est.p_WB.y(), out_.destination_W.z()));
       hold_since_ = t;
-      Transition(NavState::kHold, t, "jammed: GPS and RC lost, holding on dead reckoning");
+      Transition(NavState::kHold, t, std::string("jammed: ") + what + ", holding on dead reckoning");
       break;
     case JamAction::kReturnHome:
-      FlyTo(FromHome(Eigen::Vector3d(0.0, 0.0, std::max(out_.destination_W.z(), est.p_WB.z()))));
-      Transition(NavState::kReturn, t, "jammed: GPS and RC lost, returning home");
+      StartReturn(est, t, std::string("jammed: ") + what + ", returning home" +
+                              (params_.return_route == ReturnRoute::kRetrace ? " over the outbound route" : " directly"));
       break;
   }
 }
@@ -107,8 +128,7 @@ const MissionOutput& Mission::Update(const msgs::NavEstimate& est, const LinkSta
       if (waypoint_ < params_.route.size()) {
         FlyTo(FromHome(params_.route[waypoint_].p_W));
       } else if (params_.end_action == EndAction::kReturnAndLand) {
-        FlyTo(FromHome(Eigen::Vector3d(0.0, 0.0, out_.destination_W.z())));
-        Transition(NavState::kReturn, t, "route complete: returning home");
+        StartReturn(est, t, "route complete: returning home");
       } else {
         StartDescent(est, t, "route complete: landing");
       }
@@ -120,7 +140,13 @@ const MissionOutput& Mission::Update(const msgs::NavEstimate& est, const LinkSta
       }
       break;
     case NavState::kReturn:
-      if (Reached(est)) StartDescent(est, t, "home reached: landing");
+      if (!Reached(est)) break;
+      if (return_index_ + 1 < return_path_.size()) {
+        FlyTo(return_path_[++return_index_]);
+        break;
+      }
+      if (home_reached_t_ < 0) home_reached_t_ = t;
+      if (msgs::ToSeconds(t - home_reached_t_) >= params_.home_hold_s) StartDescent(est, t, "home reached: landing");
       break;
     case NavState::kDescend: {
       const bool slow = std::abs(est.v_WB.z()) < params_.touchdown_speed_mps;

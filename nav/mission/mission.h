@@ -25,6 +25,9 @@ struct LinkState {
   // The motors give less than half the hover thrust: in the air the vehicle would be
   // falling, so with no vertical speed it stands on the ground (PX4's land detector).
   bool low_thrust = false;
+  // The nav caught the GPS lying (its fixes disagree with the camera's map): counts as
+  // jammed at once.
+  bool gps_spoofed = false;
 };
 
 struct MissionOutput {
@@ -60,6 +63,7 @@ class Mission {
   bool Reached(const msgs::NavEstimate& est) const;
   void StartDescent(const msgs::NavEstimate& est, msgs::TimeNs t, std::string reason);
   void DetectJamming(const LinkState& link, const msgs::NavEstimate& est, msgs::TimeNs t);
+  void StartReturn(const msgs::NavEstimate& est, msgs::TimeNs t, std::string reason);
 
   MissionParams params_;
   MissionOutput out_;
@@ -72,6 +76,10 @@ class Mission {
   msgs::TimeNs touchdown_since_ = -1;
   msgs::TimeNs hold_since_ = 0;
   bool jammed_ = false;
+  // The way home, nearest first: the outbound waypoints passed, reversed (retrace).
+  std::vector<Eigen::Vector3d> return_path_;
+  std::size_t return_index_ = 0;
+  msgs::TimeNs home_reached_t_ = -1;
 };
 
 }  // namespace boomerang::nav

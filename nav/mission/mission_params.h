@@ -12,6 +12,10 @@ struct Waypoint {
 
 enum class EndAction { kLand, kReturnAndLand };  // after the last waypoint
 enum class JamAction { kContinue, kHold, kReturnHome };
+// How kReturnHome flies back: retrace the outbound waypoints already passed (over the
+// mapped corridor, where the camera can localise), or straight home (on odometry where
+// the map has no coverage).
+enum class ReturnRoute { kRetrace, kDirect };
 
 struct MissionParams {
   double takeoff_height_m = 10.0;          // m above take-off, > 0
@@ -22,6 +26,10 @@ struct MissionParams {
   std::vector<Waypoint> route;             // outbound waypoints, in order
   EndAction end_action = EndAction::kLand;
   JamAction on_jam = JamAction::kHold;
+  ReturnRoute return_route = ReturnRoute::kRetrace;
+  // Over home, hold this long before the descent (the map fixes settle on the take-off
+  // point), s, >= 0.
+  double home_hold_s = 5.0;
   double jam_confirm_s = 2.0;              // GPS fix and RC link both lost this long => jammed, s
   double jam_hold_s = 60.0;                // with kHold: hold this long, then land where it is, s
   double touchdown_height_m = 0.3;         // below this (estimated) the drone is near the ground, m

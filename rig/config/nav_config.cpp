@@ -155,6 +155,9 @@ void BindMission(ConfigNode& n, nav::MissionParams& p) {
           {{"land", nav::EndAction::kLand}, {"return_and_land", nav::EndAction::kReturnAndLand}});
   GetEnum(n, "on_jam", p.on_jam,
           {{"continue", nav::JamAction::kContinue}, {"hold", nav::JamAction::kHold}, {"return_home", nav::JamAction::kReturnHome}});
+  GetEnum(n, "return_route", p.return_route,
+          {{"retrace", nav::ReturnRoute::kRetrace}, {"direct", nav::ReturnRoute::kDirect}});
+  n.Get("home_hold_s", p.home_hold_s, Range::NonNegative());
   n.Get("jam_confirm_s", p.jam_confirm_s, Range::NonNegative());
   n.Get("jam_hold_s", p.jam_hold_s, Range::NonNegative());
   n.Get("touchdown_height_m", p.touchdown_height_m, Range::Positive());
@@ -162,6 +165,24 @@ void BindMission(ConfigNode& n, nav::MissionParams& p) {
   n.Get("touchdown_confirm_s", p.touchdown_confirm_s, Range::NonNegative());
   n.Get("touchdown_setpoint_gap_m", p.touchdown_setpoint_gap_m, Range::Positive());
   n.Get("max_mission_s", p.max_mission_s, Range::Positive());
+  n.Finish();
+}
+
+void BindVisualNavigation(ConfigNode& n, nav::VisualNavigationParams& p) {
+  nav::FeatureDetectorParams& d = p.frontend.detector;
+  n.GetChoice("detector", d.name, nav::FeatureDetector::DetectorNames());
+  n.Get("max_features", d.max_features, Range::Between(1, 100000));
+  n.Get("min_distance_px", d.min_distance_px, Range::Between(0, 1000));
+  n.Get("clahe_clip_limit", p.frontend.clahe_clip_limit, Range::Between(0, 40));
+  n.Get("cell_size_m", p.map.cell_size_m, Range::Between(0.01, 10000));
+  n.Get("max_points_per_cell", p.map.max_points_per_cell, Range::Between(1, 1000000));
+  n.Get("map_every_n_frames", p.map_every_n_frames, Range::Between(1, 1000));
+  n.Get("min_map_height_m", p.min_map_height_m, Range::Positive());
+  n.Get("min_point_age_s", p.min_point_age_s, Range::NonNegative());
+  n.Get("match_ratio", p.localizer.match.ratio, Range::Between(0.01, 1));
+  n.Get("min_inliers", p.localizer.alignment.min_inliers, Range::Between(3, 100000));
+  n.Get("use_odometry", p.use_odometry);
+  n.Get("spoof_distance_m", p.spoof_distance_m, Range::Positive());
   n.Finish();
 }
 

@@ -6,6 +6,9 @@
 
 #include "nav/control/gain_profile.h"
 #include "physics/airframe.h"
+#if BOOMERANG_WITH_EGL
+#include "render/camera_model.h"
+#endif
 #include "rig/config/render_config.h"
 #include "rig/rate.h"
 
@@ -64,6 +67,10 @@ void BindCameraSection(ConfigNode& root, Scenario& s) {
   if (!file.empty()) s.camera.file = Relative(s, file);
   if (fs::exists(s.camera.file) || !file.empty()) s.camera.params = LoadCameraParams(s.camera.file);
   node.Get("enabled", s.camera.enabled);
+  ConfigNode blackout = node.Child("blackout");
+  blackout.Get("start_s", s.camera.blackout_start_s, Range::NonNegative());
+  blackout.Get("duration_s", s.camera.blackout_duration_s, Range::NonNegative());
+  blackout.Finish();
   BindCameraParams(node, s.camera.params);  // keys on top of the file; rejects unknown ones
 }
 
@@ -127,6 +134,25 @@ void DeriveNavParams(Scenario& s) {
   e.mag_declination_rad = s.sensors.magnetometer.declination_deg * kDegToRad;
   e.mag_inclination_rad = s.sensors.magnetometer.inclination_deg * kDegToRad;
   s.nav.imu_rate_hz = s.sensors.imu.rate_hz;
+
+  // The camera the nav believes it has: the scenario's model, as a calibration would give
+  // it (render::CameraModel derives the intrinsics from the optics the same way).
+  nav::VisualNavigationParams& v = s.nav.vision;
+  v.enabled = s.camera.enabled;
+#if BOOMERANG_WITH_EGL
+  if (v.enabled) {
+    const render::CameraModel model(s.camera.params);
+    v.camera.image_size = cv::Size(model.width(), model.height());
+    v.camera.camera_matrix = model.CameraMatrix();
+    const render::BrownConrady& k = model.distortion();
+    v.camera.distortion = cv::Vec<double, 5>(k.k1, k.k2, k.p1, k.p2, k.k3);
+    v.camera_rate_hz = s.camera.params.rate_hz;
+    v.frontend.projection.p_BC = s.camera.params.p_BC;
+    v.frontend.gimbal_level = s.camera.params.gimbal_level;
+  }
+#else
+  v.enabled = false;  // no renderer, no frames (the camera task reports it)
+#endif
   s.nav.gains.autopilot.yaw_rad = s.home.yaw_deg * kDegToRad;
 }
 
@@ -207,6 +233,8 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   ConfigNode nav = root.Child("nav");
   nav.Get("filter_rate_hz", s.nav.filter_rate_hz, Range::Positive());
   nav.Get("arm_delay_s", s.nav.arm_delay_s, Range::NonNegative());
+  ConfigNode vision = nav.Child("vision");
+  BindVisualNavigation(vision, s.nav.vision);
   nav.Finish();
   BindCameraSection(root, s);
   BindWorldSection(root, s);

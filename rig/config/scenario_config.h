@@ -21,5 +21,6 @@ void BindStabiliser(ConfigNode& node, nav::StabiliserParams& p);
 void BindAutopilot(ConfigNode& node, nav::PtpAutopilotParams& p);
 void BindEstimator(ConfigNode& node, nav::EstimatorParams& p);
 void BindMission(ConfigNode& node, nav::MissionParams& p);
+void BindVisualNavigation(ConfigNode& node, nav::VisualNavigationParams& p);
 
 }  // namespace boomerang::rig

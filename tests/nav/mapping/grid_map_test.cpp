@@ -44,7 +44,9 @@ void WriteAll(const std::string& path, const std::vector<std::uint8_t>& bytes) {
 GridMap SampleMap() {
   GridMap map;
   for (int i = 0; i < 300; ++i) {
-    map.Insert(Point(-47.3 + 0.97 * i, 13.1 - 0.61 * i, static_cast<std::uint8_t>(i), 0.5f + 0.01f * i));
+    MapPoint p = Point(-47.3 + 0.97 * i, 13.1 - 0.61 * i, static_cast<std::uint8_t>(i), 0.5f + 0.01f * i);
+    p.first_frame = static_cast<std::uint32_t>(1000 + 7 * i);
+    map.Insert(p);
   }
   return map;
 }
@@ -164,6 +166,7 @@ TEST_CASE("GridMap file round trip is bit-identical", "[nav][mapping]") {
       CHECK(a->second[i].descriptor == b->second[i].descriptor);
       CHECK(a->second[i].strength == b->second[i].strength);
       CHECK(a->second[i].times_seen == b->second[i].times_seen);
+      CHECK(a->second[i].first_frame == b->second[i].first_frame);
     }
   }
   const std::string path2 = TempPath("roundtrip2.map");
@@ -190,9 +193,9 @@ TEST_CASE("GridMap Load names the file and the fault", "[nav][mapping]") {
   }
   SECTION("another version") {
     std::vector<std::uint8_t> v = good;
-    v[8] = 2;
+    v[8] = 1;
     WriteAll(bad, v);
-    CHECK_THROWS_WITH(GridMap::Load(bad), Contains(bad) && Contains("version 2") && Contains("reads version 1"));
+    CHECK_THROWS_WITH(GridMap::Load(bad), Contains(bad) && Contains("version 1") && Contains("reads version 2"));
   }
   SECTION("wrong magic") {
     std::vector<std::uint8_t> v = good;

@@ -107,3 +107,95 @@ TEST_CASE("Jam action return-home turns back to the take-off point", "[mission]"
   REQUIRE(m.state() == NavState::kReturn);
   CHECK(m.output().destination_W.head<2>().norm() == 0.0);
 }
+
+namespace {
+// Flies the mission with a perfect vehicle; the links drop once it is past `jam_x`.
+// Returns the horizontal positions visited (every step).
+std::vector<Eigen::Vector2d> FlyJammed(nav::Mission& m, double jam_x, bool spoofed_instead = false) {
+  FakeVehicle v;
+  m.Start(0);
+  msgs::TimeNs t = 0;
+  std::vector<Eigen::Vector2d> track;
+  for (int i = 0; i < 40000 && m.state() != NavState::kLanded; ++i) {
+    t += kDtNs;
+    const bool past = v.est.p_WB.x() > jam_x || v.est.p_WB.y() > 60.0;
+    nav::LinkState link{!past || spoofed_instead, !past || spoofed_instead, false, past && spoofed_instead};
+    v.Follow(m.Update(v.est, link, t, kDt), 5.0);
+    track.push_back(v.est.p_WB.head<2>());
+  }
+  return track;
+}
+}  // namespace
+
+TEST_CASE("Jammed on the way out, the return retraces the waypoints passed", "[mission]") {
+  nav::MissionParams p;
+  p.takeoff_height_m = 10;
+  p.route = {{Eigen::Vector3d(100, 0, 10), 0.0}, {Eigen::Vector3d(100, 100, 10), 0.0}};
+  p.on_jam = nav::JamAction::kReturnHome;
+  p.return_route = nav::ReturnRoute::kRetrace;
+  p.home_hold_s = 2.0;
+  nav::Mission m(p);
+  const auto track = FlyJammed(m, 1e9);  // jammed once north of y = 60
+  REQUIRE(m.state() == NavState::kLanded);
+  // Retracing: back through (100, 0), never across the diagonal to home.
+  bool at_corner = false;
+  for (const auto& q : track) at_corner = at_corner || (q - Eigen::Vector2d(100, 0)).norm() < 1.0;
+  CHECK(at_corner);
+  for (std::size_t i = track.size() / 2; i < track.size(); ++i) CHECK(track[i].x() > -1.0);
+  CHECK(track.back().norm() < p.acceptance_radius_m);
+  CHECK(m.events()[2].reason.find("over the outbound route") != std::string::npos);
+}
+
+TEST_CASE("The direct return flies straight home", "[mission]") {
+  nav::MissionParams p;
+  p.takeoff_height_m = 10;
+  p.route = {{Eigen::Vector3d(100, 0, 10), 0.0}, {Eigen::Vector3d(100, 100, 10), 0.0}};
+  p.on_jam = nav::JamAction::kReturnHome;
+  p.return_route = nav::ReturnRoute::kDirect;
+  nav::Mission m(p);
+  const auto track = FlyJammed(m, 1e9);
+  REQUIRE(m.state() == NavState::kLanded);
+  bool at_corner_again = false;
+  bool past_corner = false;
+  for (const auto& q : track) {
+    past_corner = past_corner || q.y() > 60.0;
+    if (past_corner) at_corner_again = at_corner_again || (q - Eigen::Vector2d(100, 0)).norm() < 5.0;
+  }
+  CHECK_FALSE(at_corner_again);
+  CHECK(track.back().norm() < p.acceptance_radius_m);
+}
+
+TEST_CASE("Home is held for home_hold_s before the descent", "[mission]") {
+  nav::MissionParams p;
+  p.takeoff_height_m = 10;
+  p.route = {{Eigen::Vector3d(30, 0, 10), 0.0}};
+  p.end_action = nav::EndAction::kReturnAndLand;
+  p.home_hold_s = 4.0;
+  nav::Mission m(p);
+  FakeVehicle v;
+  m.Start(0);
+  msgs::TimeNs t = 0, return_t = -1, descend_t = -1;
+  for (int i = 0; i < 20000 && m.state() != NavState::kLanded; ++i) {
+    t += kDtNs;
+    v.Follow(m.Update(v.est, {true, true}, t, kDt), 5.0);
+    if (return_t < 0 && m.state() == NavState::kReturn) return_t = t;
+    if (descend_t < 0 && m.state() == NavState::kDescend) descend_t = t;
+  }
+  REQUIRE(descend_t > 0);
+  // 30 m back at 5 m/s is 6 s; then the 4 s hold.
+  CHECK(msgs::ToSeconds(descend_t - return_t) >= 6.0 + 4.0 - 0.5);
+}
+
+TEST_CASE("A spoofed GPS counts as jamming at once", "[mission]") {
+  nav::MissionParams p;
+  p.takeoff_height_m = 10;
+  p.route = {{Eigen::Vector3d(100, 0, 10), 0.0}, {Eigen::Vector3d(100, 100, 10), 0.0}};
+  p.on_jam = nav::JamAction::kReturnHome;
+  p.jam_confirm_s = 2.0;
+  nav::Mission m(p);
+  FlyJammed(m, 1e9, true);
+  REQUIRE(m.events().size() >= 3);
+  CHECK(m.events()[2].to == NavState::kReturn);
+  CHECK(m.events()[2].reason.find("GPS spoofed") != std::string::npos);
+  CHECK(m.state() == NavState::kLanded);
+}

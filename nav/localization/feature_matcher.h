@@ -1,0 +1,44 @@
+#pragma once
+// Descriptor matching gated by position: a frame's ground features (projected with the
+// predicted pose) are compared only with map points (or another frame's features)
+// within a gate around where they should be. The gate is what keeps matching cheap on a
+// large map and repeated texture (parking rows, crop lines) from matching far away.
+// Lowe's ratio test decides between the best and second-best candidate.
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "nav/mapping/grid_map.h"
+#include "nav/vision/ground_feature.h"
+
+namespace boomerang::nav {
+
+struct MatchParams {
+  // Candidates lie within this distance of the predicted ground position, m. (0, 500].
+  double gate_radius_m = 12.0;
+  // Best match differs by at most this many bits (of 256). [0, 256].
+  int max_hamming = 64;
+  // Lowe's ratio: best distance < ratio * second best. (0, 1]; 1 turns the test off.
+  double ratio = 0.8;
+};
+
+struct FeatureMatch {
+  int query = 0;                                     // index into the frame's features
+  Eigen::Vector2d from = Eigen::Vector2d::Zero();    // the frame feature's ground position, m
+  Eigen::Vector2d to = Eigen::Vector2d::Zero();      // the matched point's position, m
+  int hamming = 0;
+};
+
+// Throws std::invalid_argument for params out of range.
+void CheckMatchParams(const MatchParams& params);
+
+// Against the map: only points first seen before `max_first_frame` count (see
+// MapPoint::first_frame). `out` is cleared first; matches come in query order.
+void MatchToMap(const std::vector<GroundFeature>& frame, const GridMap& map, const MatchParams& params,
+                std::uint32_t max_first_frame, std::vector<FeatureMatch>& out);
+
+// Against another frame's features (visual odometry).
+void MatchToFeatures(const std::vector<GroundFeature>& frame, const std::vector<GroundFeature>& reference,
+                     const MatchParams& params, std::vector<FeatureMatch>& out);
+
+}  // namespace boomerang::nav

@@ -1,0 +1,74 @@
+#pragma once
+// The front of the vision pipeline, one frame at a time: grey, contrast equalised
+// (CLAHE: aerial texture is often flat, and FAST's fixed threshold would find nothing
+// on a bare parking lot), undistorted, features detected, keypoints projected onto the
+// ground with a pose estimate. The stages are public so `boomerang bench nav` can time
+// each one; Process() runs them all. Buffers are reused from frame to frame.
+#include <vector>
+
+#include <Eigen/Geometry>
+#include <opencv2/imgproc.hpp>
+
+#include "nav/vision/camera_intrinsics.h"
+#include "nav/vision/feature_detector.h"
+#include "nav/vision/ground_feature.h"
+#include "nav/vision/ground_projection.h"
+#include "nav/vision/undistorter.h"
+#include "rig/msgs/image.h"
+
+namespace boomerang::nav {
+
+struct VisionFrontendParams {
+  FeatureDetectorParams detector;
+  UndistorterParams undistort;
+  GroundProjectorParams projection;
+  // CLAHE clip limit; 0 turns contrast equalisation off. [0, 40].
+  double clahe_clip_limit = 2.0;
+  // CLAHE tiles across the frame (each way). [1, 64].
+  int clahe_tiles = 8;
+  // A two-axis gimbal holds the camera level: only the body's yaw turns it.
+  bool gimbal_level = false;
+  // Below this camera height above the ground nothing is projected, m. (0, 10000].
+  double min_height_m = 2.0;
+};
+
+class VisionFrontend {
+ public:
+  // `intrinsics`: the nav's camera model (its calibration, not the renderer's truth).
+  // Throws std::invalid_argument for params out of range.
+  VisionFrontend(const CameraIntrinsics& intrinsics, const VisionFrontendParams& params = {});
+
+  // Grey, equalised, undistorted; the result stays valid until the next call.
+  // std::invalid_argument for a frame of the wrong size or type.
+  const cv::Mat& Prepare(const msgs::Image& frame);
+  // Detects on the last prepared frame.
+  const Features& Detect();
+  // Projects the last detected keypoints with the body pose estimate; `height_m` is the
+  // body origin's height above the ground. Keypoints whose ray misses the ground are
+  // left out. Returns false (and an empty `out`) below min_height_m.
+  bool Project(const Eigen::Quaterniond& q_WB, const Eigen::Vector3d& p_WB, double height_m,
+               std::vector<GroundFeature>& out) const;
+  // The three stages.
+  bool Process(const msgs::Image& frame, const Eigen::Quaterniond& q_WB, const Eigen::Vector3d& p_WB,
+               double height_m, std::vector<GroundFeature>& out);
+
+  const Features& features() const { return features_; }
+  const VisionFrontendParams& params() const { return params_; }
+  // The pinhole model of the prepared frames (undistorted: no distortion).
+  const CameraIntrinsics& undistorted_intrinsics() const { return undistorted_; }
+
+ private:
+  VisionFrontendParams params_;
+  Undistorter undistorter_;
+  CameraIntrinsics undistorted_;
+  GroundProjector projector_;
+  FeatureDetector detector_;
+  cv::Ptr<cv::CLAHE> clahe_;
+  msgs::Image grey_;
+  msgs::Image undistorted_frame_;
+  Features features_;
+  std::vector<cv::Point2f> pixels_;
+  std::vector<Eigen::Vector3d> rays_C_;  // of the detected keypoints, camera frame
+};
+
+}  // namespace boomerang::nav

@@ -1,0 +1,157 @@
+#include "nav/visual_navigation.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace boomerang::nav {
+
+namespace {
+double YawOf(const Eigen::Quaterniond& q) {
+  const Eigen::Matrix3d R = q.toRotationMatrix();
+  return std::atan2(R(1, 0), R(0, 0));
+}
+
+const VisualNavigationParams& Checked(const VisualNavigationParams& p) {
+  auto fail = [](const char* what) { throw std::invalid_argument(std::string("visual navigation: ") + what); };
+  if (!(p.camera_rate_hz > 0.0)) fail("camera_rate_hz must be > 0");
+  if (p.map_every_n_frames < 1 || p.map_every_n_frames > 1000) fail("map_every_n_frames must be in [1, 1000]");
+  if (!(p.min_map_height_m > 0.0)) fail("min_map_height_m must be > 0");
+  if (!(p.min_point_age_s >= 0.0)) fail("min_point_age_s must be >= 0");
+  if (p.check_every_n_frames < 1 || p.check_every_n_frames > 1000) fail("check_every_n_frames must be in [1, 1000]");
+  if (!(p.spoof_distance_m > 0.0)) fail("spoof_distance_m must be > 0");
+  if (p.spoof_confirm_fixes < 1 || p.spoof_confirm_fixes > 1000) fail("spoof_confirm_fixes must be in [1, 1000]");
+  if (p.reset_after_refusals < 1 || p.reset_after_refusals > 1000) fail("reset_after_refusals must be in [1, 1000]");
+  return p;
+}
+}  // namespace
+
+VisualNavigation::VisualNavigation(const VisualNavigationParams& params)
+    : params_(Checked(params)),
+      frontend_(params.camera, params.frontend),
+      map_(params.map),
+      localizer_(params.localizer),
+      odometry_(params.odometry),
+      min_age_frames_(static_cast<std::uint32_t>(std::lround(params.min_point_age_s * params.camera_rate_hz))) {
+  features_.reserve(static_cast<std::size_t>(params.frontend.detector.max_features));
+}
+
+void VisualNavigation::SetMap(GridMap map) {
+  map_ = std::move(map);
+  // Points of an earlier flight are as old as can be: start counting after them.
+  frame_index_ = std::max(frame_index_, min_age_frames_);
+  for (const auto& [key, cell] : map_.cells()) {
+    for (const MapPoint& p : cell) frame_index_ = std::max(frame_index_, p.first_frame + min_age_frames_ + 1);
+  }
+}
+
+msgs::NavEstimate VisualNavigation::At(const msgs::NavEstimate& est, msgs::TimeNs t) {
+  msgs::NavEstimate e = est;
+  const double dt = msgs::ToSeconds(t - est.t_sample);
+  e.p_WB += est.v_WB * dt;
+  e.t_sample = t;
+  return e;
+}
+
+void VisualNavigation::OnFrame(const msgs::Image& frame, Estimator& estimator, bool gps_fix) {
+  ++frame_index_;
+  ++stats_.frames;
+  if (!estimator.initialized()) return;
+  const msgs::TimeNs t = frame.t_sample;
+  const bool gps_good = gps_fix && estimator.gps_trusted();
+  had_gps_ = had_gps_ || gps_good;
+
+  const msgs::NavEstimate pred = At(estimator.Estimate(), t);
+  frontend_.Prepare(frame);
+  frontend_.Detect();
+  if (!frontend_.Project(pred.q_WB, pred.p_WB, pred.p_WB.z(), features_)) {
+    odometry_.Reset();  // too low to see the ground: the next keyframe starts afresh
+    return;
+  }
+  ++stats_.frames_flying;
+  if (!gps_good) ++stats_.frames_without_gps;
+
+  const bool check = gps_good && frame_index_ % static_cast<std::uint32_t>(params_.check_every_n_frames) == 0;
+  if ((!gps_good || check) && !map_.cells().empty()) Localise(estimator, pred, gps_good, t);
+  if (params_.use_odometry && !gps_good) {
+    Odometry(estimator, pred, t);
+  } else {
+    odometry_.Reset();
+  }
+  const bool mapping = gps_good || !had_gps_;
+  if (mapping && frame_index_ % static_cast<std::uint32_t>(params_.map_every_n_frames) == 0 &&
+      pred.p_WB.z() >= params_.min_map_height_m) {
+    Map(At(estimator.Estimate(), t));
+  }
+}
+
+void VisualNavigation::Localise(Estimator& estimator, const msgs::NavEstimate& pred, bool gps_good,
+                                msgs::TimeNs t) {
+  Eskf& eskf = estimator.eskf();
+  const std::uint32_t newest = frame_index_ > min_age_frames_ ? frame_index_ - min_age_frames_ : 0;
+  last_fix_ = localizer_.Localize(features_, map_, pred.p_WB.head<2>(), YawOf(pred.q_WB), eskf.HorizontalSigma(),
+                                  newest);
+  if (!last_fix_.accepted) {
+    ++stats_.map_fixes_refused;
+    return;
+  }
+  ++stats_.map_fixes;
+  if (gps_good) {
+    // The estimate follows the GPS; a map that disagrees with it, fix after fix, means
+    // the GPS is being spoofed. From then on it is not believed.
+    const double d = (last_fix_.p_W - pred.p_WB.head<2>()).norm();
+    spoof_count_ = d > params_.spoof_distance_m ? spoof_count_ + 1 : 0;
+    if (spoof_count_ >= params_.spoof_confirm_fixes && !spoofing_) {
+      spoofing_ = true;
+      stats_.spoof_detected_at_s = msgs::ToSeconds(t);
+      estimator.SetGpsTrusted(false);
+      eskf.ResetPosition2d(last_fix_.p_W, last_fix_.cov, t);
+      ++stats_.resets;
+    }
+    return;
+  }
+  const UpdateStatus st = eskf.UpdatePosition2d(last_fix_.p_W, last_fix_.cov, t);
+  if (st == UpdateStatus::kAccepted) {
+    refusals_in_a_row_ = 0;
+    ++stats_.fixes_without_gps;
+    eskf.UpdateYaw(last_fix_.yaw_rad, last_fix_.yaw_sigma_rad, t);
+  } else if (st == UpdateStatus::kRejected) {
+    ++stats_.filter_refusals;
+    if (++refusals_in_a_row_ >= params_.reset_after_refusals) {
+      eskf.ResetPosition2d(last_fix_.p_W, last_fix_.cov, t);
+      ++stats_.resets;
+      ++stats_.fixes_without_gps;
+      refusals_in_a_row_ = 0;
+    }
+  }
+}
+
+void VisualNavigation::Odometry(Estimator& estimator, const msgs::NavEstimate& pred, msgs::TimeNs t) {
+  if (!odometry_.has_keyframe()) {
+    odometry_.SetKeyframe(features_, pred.p_WB.head<2>(), t);
+    return;
+  }
+  if (!odometry_.Due(t)) return;
+  const VelocityFix v = odometry_.Track(features_, pred.p_WB.head<2>(), t);
+  if (v.accepted && estimator.eskf().UpdateVelocity2d(v.v_W, v.cov, v.t_mid) == UpdateStatus::kAccepted) {
+    ++stats_.odometry_fixes;
+  }
+  // The next keyframe on the estimate as it now stands.
+  const msgs::NavEstimate now = At(estimator.Estimate(), t);
+  frontend_.Project(now.q_WB, now.p_WB, now.p_WB.z(), features_);
+  odometry_.SetKeyframe(features_, now.p_WB.head<2>(), t);
+}
+
+void VisualNavigation::Map(const msgs::NavEstimate& est) {
+  if (!frontend_.Project(est.q_WB, est.p_WB, est.p_WB.z(), features_)) return;
+  for (const GroundFeature& f : features_) {
+    MapPoint p;
+    p.p_W = f.p_W;
+    p.descriptor = f.descriptor;
+    p.strength = f.strength;
+    p.first_frame = frame_index_;
+    map_.Insert(p);
+    ++stats_.map_inserts;
+  }
+}
+
+}  // namespace boomerang::nav

@@ -1,0 +1,103 @@
+#pragma once
+// The camera's part of the navigation: it maps the ground while the GPS is good, and
+// localises on that map (plus frame-to-frame odometry) once the GPS is gone or caught
+// lying. It feeds the estimator fixes; it never sees truth.
+//
+//   frame -> grey/CLAHE/undistort -> features -> ground projection (pose estimate)
+//     GPS good:  insert into the grid map every map_every_n_frames
+//                (and every check_every_n_frames: a map fix, to catch spoofing)
+//     GPS gone:  map fix -> Eskf::UpdatePosition2d + UpdateYaw
+//                keyframe odometry -> Eskf::UpdateVelocity2d
+//     never any GPS: the map grows from the odometry-driven estimate; the first frame
+//                defines the map frame (the paper's "first picture defines the global context")
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "nav/estimation/estimator.h"
+#include "nav/localization/map_localizer.h"
+#include "nav/localization/visual_odometry.h"
+#include "nav/mapping/grid_map.h"
+#include "nav/vision/camera_intrinsics.h"
+#include "nav/vision/vision_frontend.h"
+#include "rig/msgs/image.h"
+
+namespace boomerang::nav {
+
+struct VisualNavigationParams {
+  bool enabled = false;       // the rig turns it on with the camera
+  CameraIntrinsics camera;    // the nav's camera model: its calibration, not the renderer's truth
+  double camera_rate_hz = 10.0;  // frames per second the camera delivers, > 0
+  VisionFrontendParams frontend;
+  GridMapParams map;
+  MapLocalizerParams localizer;
+  VisualOdometryParams odometry;
+  bool use_odometry = true;
+  int map_every_n_frames = 2;       // [1, 1000]: mapping cadence while the GPS is good
+  double min_map_height_m = 25.0;   // > 0: no mapping below (the imagery is too soft there), m
+  // Map fixes use only points first seen at least this long ago, s, >= 0: a point the
+  // previous frame just put there would make odometry look like an absolute fix.
+  double min_point_age_s = 5.0;
+  int check_every_n_frames = 5;     // [1, 1000]: with GPS, a map fix this often against spoofing
+  double spoof_distance_m = 15.0;   // > 0: an accepted map fix this far from the GPS-led estimate...
+  int spoof_confirm_fixes = 3;      // [1, 1000]: ...this many checks in a row: the GPS is lying
+  // After this many accepted map fixes in a row that the filter's gate refused (it
+  // drifted too far on dead reckoning), the position is reset to the fix. [1, 1000].
+  int reset_after_refusals = 5;
+};
+
+struct VisualNavigationStats {
+  std::int64_t frames = 0;               // frames received
+  std::int64_t frames_flying = 0;        // ... above the front end's least height
+  std::int64_t frames_without_gps = 0;   // ... of those, with no (trusted) GPS
+  std::int64_t fixes_without_gps = 0;    // ... of those, with a map fix the filter took
+  std::int64_t map_fixes = 0;            // accepted map fixes (with or without GPS)
+  std::int64_t map_fixes_refused = 0;    // refused by the localiser's quality test
+  std::int64_t filter_refusals = 0;      // accepted fixes the filter's gate refused
+  std::int64_t resets = 0;
+  std::int64_t odometry_fixes = 0;
+  std::int64_t map_inserts = 0;          // points offered to the map
+  double spoof_detected_at_s = -1.0;     // when the GPS was caught lying, -1 = never
+};
+
+class VisualNavigation {
+ public:
+  // Throws std::invalid_argument for params out of range.
+  explicit VisualNavigation(const VisualNavigationParams& params);
+
+  // One frame, after the IMU of its tick. `gps_fix`: the receiver reports a fix.
+  void OnFrame(const msgs::Image& frame, Estimator& estimator, bool gps_fix);
+
+  // A map from an earlier flight (GridMap::Load); its points count as old.
+  void SetMap(GridMap map);
+  const GridMap& map() const { return map_; }
+  bool spoofing_detected() const { return spoofing_; }
+  const VisualNavigationStats& stats() const { return stats_; }
+  const PositionFix& last_fix() const { return last_fix_; }
+  const VisualNavigationParams& params() const { return params_; }
+  VisionFrontend& frontend() { return frontend_; }
+
+ private:
+  void Localise(Estimator& estimator, const msgs::NavEstimate& pred, bool gps_good, msgs::TimeNs t);
+  void Odometry(Estimator& estimator, const msgs::NavEstimate& pred, msgs::TimeNs t);
+  void Map(const msgs::NavEstimate& est);
+  // The estimate carried to the frame's time (the filter runs at its own rate).
+  static msgs::NavEstimate At(const msgs::NavEstimate& est, msgs::TimeNs t);
+
+  VisualNavigationParams params_;
+  VisionFrontend frontend_;
+  GridMap map_;
+  MapLocalizer localizer_;
+  VisualOdometry odometry_;
+  std::vector<GroundFeature> features_;
+  PositionFix last_fix_;
+  VisualNavigationStats stats_;
+  std::uint32_t frame_index_ = 0;
+  std::uint32_t min_age_frames_ = 0;
+  bool had_gps_ = false;
+  bool spoofing_ = false;
+  int spoof_count_ = 0;
+  int refusals_in_a_row_ = 0;
+};
+
+}  // namespace boomerang::nav

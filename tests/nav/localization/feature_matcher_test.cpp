@@ -1,0 +1,57 @@
+#include "nav/localization/feature_matcher.h"
+
+#include <catch2/catch.hpp>
+
+#include "tests/nav/localization/synthetic_features.h"
+
+using namespace boomerang::nav;
+
+TEST_CASE("MatchToMap finds each feature's own point within the gate", "[nav][localization]") {
+  const auto truth = test::ScatteredFeatures(300, {100.0, -50.0}, 80.0, 1);
+  const GridMap map = test::MapOf(truth);
+  const auto frame = test::Misplaced(truth, {100.0, -50.0}, 0.0, {3.0, -2.0});
+  std::vector<FeatureMatch> matches;
+  MatchToMap(frame, map, MatchParams{.gate_radius_m = 6.0}, 1, matches);
+  REQUIRE(matches.size() == truth.size());
+  for (const FeatureMatch& m : matches) {
+    CHECK(m.hamming == 0);
+    CHECK((m.to - truth[static_cast<std::size_t>(m.query)].p_W).norm() < 1e-9);
+  }
+}
+
+TEST_CASE("MatchToMap finds nothing beyond the gate", "[nav][localization]") {
+  const auto truth = test::ScatteredFeatures(100, {0.0, 0.0}, 50.0, 2);
+  const GridMap map = test::MapOf(truth);
+  const auto frame = test::Misplaced(truth, {0.0, 0.0}, 0.0, {20.0, 0.0});
+  std::vector<FeatureMatch> matches;
+  MatchToMap(frame, map, MatchParams{.gate_radius_m = 5.0, .max_hamming = 0}, 1, matches);
+  CHECK(matches.empty());
+}
+
+TEST_CASE("MatchToMap skips points first seen too recently", "[nav][localization]") {
+  const auto truth = test::ScatteredFeatures(50, {0.0, 0.0}, 50.0, 3);
+  const GridMap map = test::MapOf(truth, 40);
+  std::vector<FeatureMatch> matches;
+  MatchToMap(truth, map, {}, 40, matches);
+  CHECK(matches.empty());
+  MatchToMap(truth, map, {}, 41, matches);
+  CHECK(matches.size() == truth.size());
+}
+
+TEST_CASE("The ratio test refuses a feature with two equally good candidates", "[nav][localization]") {
+  auto truth = test::ScatteredFeatures(2, {0.0, 0.0}, 1.0, 4);
+  truth[1].descriptor = truth[0].descriptor;  // repeated texture: two identical points
+  truth[1].p_W = truth[0].p_W + Eigen::Vector2d(2.0, 0.0);
+  std::vector<GroundFeature> query = {truth[0]};
+  std::vector<FeatureMatch> matches;
+  MatchToFeatures(query, truth, MatchParams{.gate_radius_m = 5.0, .ratio = 0.8}, matches);
+  CHECK(matches.empty());
+  MatchToFeatures(query, truth, MatchParams{.gate_radius_m = 5.0, .ratio = 1.0}, matches);
+  CHECK(matches.size() == 1);
+}
+
+TEST_CASE("Matcher params out of range are refused", "[nav][localization]") {
+  CHECK_THROWS_AS(CheckMatchParams(MatchParams{.gate_radius_m = 0.0}), std::invalid_argument);
+  CHECK_THROWS_AS(CheckMatchParams(MatchParams{.max_hamming = 300}), std::invalid_argument);
+  CHECK_THROWS_AS(CheckMatchParams(MatchParams{.ratio = 1.5}), std::invalid_argument);
+}
