@@ -60,6 +60,8 @@ class FlightStack {
   const Estimator& estimator() const { return estimator_; }
   msgs::NavState state() const { return mission_.state(); }
   bool gps_fix() const { return gps_fix_; }
+  // A fix the nav believes (not caught spoofing).
+  bool gps_usable() const { return gps_fix_ && estimator_.gps_trusted(); }
   const FlightStackParams& params() const { return params_; }
 
  private:

@@ -20,6 +20,9 @@ const VisualNavigationParams& Checked(const VisualNavigationParams& p) {
   if (p.check_every_n_frames < 1 || p.check_every_n_frames > 1000) fail("check_every_n_frames must be in [1, 1000]");
   if (!(p.spoof_distance_m > 0.0)) fail("spoof_distance_m must be > 0");
   if (p.spoof_confirm_fixes < 1 || p.spoof_confirm_fixes > 1000) fail("spoof_confirm_fixes must be in [1, 1000]");
+  if (p.spoof_confirm_rejections < 1 || p.spoof_confirm_rejections > 1000) {
+    fail("spoof_confirm_rejections must be in [1, 1000]");
+  }
   if (p.reset_after_refusals < 1 || p.reset_after_refusals > 1000) fail("reset_after_refusals must be in [1, 1000]");
   return p;
 }
@@ -55,9 +58,12 @@ msgs::NavEstimate VisualNavigation::At(const msgs::NavEstimate& est, msgs::TimeN
 void VisualNavigation::OnFrame(const msgs::Image& frame, Estimator& estimator, bool gps_fix) {
   ++frame_index_;
   ++stats_.frames;
-  if (!estimator.initialized()) return;
   const msgs::TimeNs t = frame.t_sample;
   const bool gps_good = gps_fix && estimator.gps_trusted();
+  outcome_ = FrameOutcome{};
+  outcome_.t = t;
+  outcome_.gps_good = gps_good;
+  if (!estimator.initialized()) return;
   had_gps_ = had_gps_ || gps_good;
 
   const msgs::NavEstimate pred = At(estimator.Estimate(), t);
@@ -68,9 +74,13 @@ void VisualNavigation::OnFrame(const msgs::Image& frame, Estimator& estimator, b
     return;
   }
   ++stats_.frames_flying;
+  outcome_.flying = true;
+  outcome_.features = static_cast<int>(features_.size());
   if (!gps_good) ++stats_.frames_without_gps;
 
-  const bool check = gps_good && frame_index_ % static_cast<std::uint32_t>(params_.check_every_n_frames) == 0;
+  const bool disputed = gps_good && estimator.eskf().gps_rejections_in_a_row() > 0;
+  const bool check =
+      gps_good && (disputed || frame_index_ % static_cast<std::uint32_t>(params_.check_every_n_frames) == 0);
   if ((!gps_good || check) && !map_.cells().empty()) Localise(estimator, pred, gps_good, t);
   if (params_.use_odometry && !gps_good) {
     Odometry(estimator, pred, t);
@@ -87,9 +97,17 @@ void VisualNavigation::OnFrame(const msgs::Image& frame, Estimator& estimator, b
 void VisualNavigation::Localise(Estimator& estimator, const msgs::NavEstimate& pred, bool gps_good,
                                 msgs::TimeNs t) {
   Eskf& eskf = estimator.eskf();
-  const std::uint32_t newest = frame_index_ > min_age_frames_ ? frame_index_ - min_age_frames_ : 0;
+  // A map built on GPS poses is absolute, however fresh; one grown from odometry is only
+  // worth matching where it is old (a loop closed), see min_point_age_s.
+  const std::uint32_t newest =
+      had_gps_ ? frame_index_ + 1 : (frame_index_ > min_age_frames_ ? frame_index_ - min_age_frames_ : 0);
   last_fix_ = localizer_.Localize(features_, map_, pred.p_WB.head<2>(), YawOf(pred.q_WB), eskf.HorizontalSigma(),
                                   newest);
+  outcome_.localised = true;
+  outcome_.fix_accepted = last_fix_.accepted;
+  outcome_.matches = last_fix_.alignment.matches;
+  outcome_.inliers = last_fix_.alignment.inliers;
+  outcome_.reason = last_fix_.reason;
   if (!last_fix_.accepted) {
     ++stats_.map_fixes_refused;
     return;
@@ -100,7 +118,9 @@ void VisualNavigation::Localise(Estimator& estimator, const msgs::NavEstimate& p
     // the GPS is being spoofed. From then on it is not believed.
     const double d = (last_fix_.p_W - pred.p_WB.head<2>()).norm();
     spoof_count_ = d > params_.spoof_distance_m ? spoof_count_ + 1 : 0;
-    if (spoof_count_ >= params_.spoof_confirm_fixes && !spoofing_) {
+    const bool gps_jumped = d <= params_.spoof_distance_m &&
+                            eskf.gps_rejections_in_a_row() >= params_.spoof_confirm_rejections;
+    if ((spoof_count_ >= params_.spoof_confirm_fixes || gps_jumped) && !spoofing_) {
       spoofing_ = true;
       stats_.spoof_detected_at_s = msgs::ToSeconds(t);
       estimator.SetGpsTrusted(false);
@@ -113,13 +133,16 @@ void VisualNavigation::Localise(Estimator& estimator, const msgs::NavEstimate& p
   if (st == UpdateStatus::kAccepted) {
     refusals_in_a_row_ = 0;
     ++stats_.fixes_without_gps;
+    outcome_.fix_fused = true;
     eskf.UpdateYaw(last_fix_.yaw_rad, last_fix_.yaw_sigma_rad, t);
   } else if (st == UpdateStatus::kRejected) {
     ++stats_.filter_refusals;
+    outcome_.reason = "refused by the filter's gate";
     if (++refusals_in_a_row_ >= params_.reset_after_refusals) {
       eskf.ResetPosition2d(last_fix_.p_W, last_fix_.cov, t);
       ++stats_.resets;
       ++stats_.fixes_without_gps;
+      outcome_.fix_fused = true;
       refusals_in_a_row_ = 0;
     }
   }
@@ -134,6 +157,7 @@ void VisualNavigation::Odometry(Estimator& estimator, const msgs::NavEstimate& p
   const VelocityFix v = odometry_.Track(features_, pred.p_WB.head<2>(), t);
   if (v.accepted && estimator.eskf().UpdateVelocity2d(v.v_W, v.cov, v.t_mid) == UpdateStatus::kAccepted) {
     ++stats_.odometry_fixes;
+    outcome_.odometry = true;
   }
   // The next keyframe on the estimate as it now stands.
   const msgs::NavEstimate now = At(estimator.Estimate(), t);

@@ -34,13 +34,21 @@ struct VisualNavigationParams {
   VisualOdometryParams odometry;
   bool use_odometry = true;
   int map_every_n_frames = 2;       // [1, 1000]: mapping cadence while the GPS is good
-  double min_map_height_m = 25.0;   // > 0: no mapping below (the imagery is too soft there), m
+  double min_map_height_m = 8.0;    // > 0: no mapping below (the imagery is too soft there), m
   // Map fixes use only points first seen at least this long ago, s, >= 0: a point the
   // previous frame just put there would make odometry look like an absolute fix.
   double min_point_age_s = 5.0;
   int check_every_n_frames = 5;     // [1, 1000]: with GPS, a map fix this often against spoofing
-  double spoof_distance_m = 15.0;   // > 0: an accepted map fix this far from the GPS-led estimate...
-  int spoof_confirm_fixes = 3;      // [1, 1000]: ...this many checks in a row: the GPS is lying
+  // Spoofing, two ways. A GPS that jumps: the filter's gate refuses it
+  // spoof_confirm_rejections times in a row while a map fix agrees with the estimate
+  // (within spoof_distance_m); while the gate refuses, every frame is checked. A GPS
+  // that has dragged the estimate along: spoof_confirm_fixes map fixes in a row more
+  // than spoof_distance_m from it. (A slow walk-off over ground never mapped before
+  // moves the new map with it and is not seen until ground mapped earlier comes back
+  // into view.)
+  double spoof_distance_m = 15.0;   // > 0, m
+  int spoof_confirm_fixes = 3;      // [1, 1000]
+  int spoof_confirm_rejections = 3; // [1, 1000]; keep below EskfParams::gps_reset_after_rejections
   // After this many accepted map fixes in a row that the filter's gate refused (it
   // drifted too far on dead reckoning), the position is reset to the fix. [1, 1000].
   int reset_after_refusals = 5;
@@ -60,6 +68,21 @@ struct VisualNavigationStats {
   double spoof_detected_at_s = -1.0;     // when the GPS was caught lying, -1 = never
 };
 
+// What happened to the last frame (for logs: the rig writes one row per frame).
+struct FrameOutcome {
+  msgs::TimeNs t = 0;
+  bool flying = false;        // high enough to see the ground
+  bool gps_good = false;
+  int features = 0;
+  bool localised = false;     // a map fix was attempted
+  bool fix_accepted = false;  // ... passed the quality test
+  bool fix_fused = false;     // ... and the filter took it (or was reset to it)
+  int matches = 0;
+  int inliers = 0;
+  std::string reason;         // why the fix was refused
+  bool odometry = false;      // an odometry velocity was fused
+};
+
 class VisualNavigation {
  public:
   // Throws std::invalid_argument for params out of range.
@@ -74,6 +97,7 @@ class VisualNavigation {
   bool spoofing_detected() const { return spoofing_; }
   const VisualNavigationStats& stats() const { return stats_; }
   const PositionFix& last_fix() const { return last_fix_; }
+  const FrameOutcome& last_frame() const { return outcome_; }
   const VisualNavigationParams& params() const { return params_; }
   VisionFrontend& frontend() { return frontend_; }
 
@@ -91,6 +115,7 @@ class VisualNavigation {
   VisualOdometry odometry_;
   std::vector<GroundFeature> features_;
   PositionFix last_fix_;
+  FrameOutcome outcome_;
   VisualNavigationStats stats_;
   std::uint32_t frame_index_ = 0;
   std::uint32_t min_age_frames_ = 0;

@@ -35,7 +35,7 @@ target_compile_definitions(boomerang_scenario PRIVATE BOOMERANG_WITH_EGL=$<BOOL:
 # The trial loop, recording, metrics and reports: the only code that sees both truth
 # and the nav stack.
 boomerang_library(boomerang_rig
-  SOURCES trial.cpp ${BOOMERANG_CAMERA_TASK} flight_metrics.cpp flight_outputs.cpp trajectory_recorder.cpp trajectory_plot.cpp plot_axes.cpp
+  SOURCES trial.cpp ${BOOMERANG_CAMERA_TASK} flight_metrics.cpp flight_outputs.cpp trajectory_recorder.cpp trajectory_plot.cpp plot_axes.cpp vision_log.cpp
   LINKS boomerang_rig_core boomerang_scenario boomerang_physics boomerang_sensors boomerang_nav ${BOOMERANG_RENDER_LIB}
         nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio)
 

@@ -82,10 +82,17 @@ void FlightMetrics::Observe(const FlightSample& s) {
     lost_at_ = s.p_true;
   }
   if (lost_fix_ && !s.gps_fix && flying_mode) {
-    const double e = Horizontal(s.p_est - s.p_true);
+    // In the home frame, the one the nav flies in: its estimate relative to the take-off
+    // point it believes in, against the truth relative to the true one. The absolute
+    // error adds the GPS's own error at take-off (the map inherits the GPS's slowly
+    // varying bias, and so does the nav's home).
+    const double e = Horizontal(s.p_est_nav - s.p_true);
+    const double e_abs = Horizontal(s.p_est - s.p_true);
     loc_sq_sum_ += e * e;
     loc_max_ = std::max(loc_max_, e);
     loc_last_ = e;
+    loc_abs_sq_sum_ += e_abs * e_abs;
+    loc_abs_max_ = std::max(loc_abs_max_, e_abs);
     ++loc_count_;
   }
 
@@ -149,6 +156,8 @@ nlohmann::json FlightMetrics::Summary() {
     m["loc_rmse_m"] = loc_count_ ? Round(std::sqrt(loc_sq_sum_ / loc_count_)) : 0.0;
     m["loc_max_error_m"] = Round(loc_max_);
     m["loc_final_error_m"] = Round(loc_last_);
+    m["loc_abs_rmse_m"] = loc_count_ ? Round(std::sqrt(loc_abs_sq_sum_ / loc_count_)) : 0.0;
+    m["loc_abs_max_error_m"] = Round(loc_abs_max_);
   }
   if (jam_seen_) m["jam_detected_at_s"] = Round(jam_at_s_);
   if (holding_) {

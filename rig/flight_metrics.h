@@ -78,7 +78,8 @@ class FlightMetrics {
   bool had_fix_ = false, lost_fix_ = false;
   double lost_at_s_ = 0.0;
   Eigen::Vector3d lost_at_ = Eigen::Vector3d::Zero();
-  double loc_sq_sum_ = 0.0, loc_max_ = 0.0, loc_last_ = 0.0;
+  double loc_sq_sum_ = 0.0, loc_max_ = 0.0, loc_last_ = 0.0;          // home frame
+  double loc_abs_sq_sum_ = 0.0, loc_abs_max_ = 0.0;                   // world frame
   std::int64_t loc_count_ = 0;
   // Jam hold.
   bool jam_seen_ = false;

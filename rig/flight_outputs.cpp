@@ -59,6 +59,7 @@ void WriteFlightOutputs(const std::string& dir, const Scenario& scenario, const 
     if (!f) throw std::runtime_error(dir + "/events.jsonl: write failed");
   }
   WriteTrajectoryCsv(dir + "/trajectory.csv", r.trajectory);
+  if (!r.vision_log.empty()) WriteVisionCsv(dir + "/vision.csv", r.vision_log);
   PlotAnnotations notes;
   notes.title = "(" + r.scenario + ", seed " + std::to_string(r.seed) + ", " + r.outcome + ")";
   notes.home_W = r.home_W;

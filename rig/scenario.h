@@ -11,6 +11,7 @@
 #include "physics/sensors/barometer.h"
 #include "physics/sensors/gps.h"
 #include "physics/sensors/imu.h"
+#include "physics/sensors/gps_spoofer.h"
 #include "physics/sensors/jammer.h"
 #include "physics/sensors/magnetometer.h"
 #include "physics/sensors/rc_link.h"
@@ -59,6 +60,7 @@ struct Scenario {
   physics::EnvironmentParams environment;
   SensorSuiteParams sensors;
   physics::JammerParams jammer;
+  physics::GpsSpooferParams spoofer;
   HomeParams home;
   std::string gain_profile = "tuned";
   nav::FlightStackParams nav;  // estimator, gains (profile + overrides), mission

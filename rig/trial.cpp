@@ -6,6 +6,7 @@
 #include "physics/sensors/barometer.h"
 #include "physics/sensors/gps.h"
 #include "physics/sensors/imu.h"
+#include "physics/sensors/gps_spoofer.h"
 #include "physics/sensors/jammer.h"
 #include "physics/sensors/magnetometer.h"
 #include "physics/sensors/rc_link.h"
@@ -44,6 +45,7 @@ struct Trial::Impl {
         gps(s.sensors.gps, Rng::Stream(seed, "gps")),
         rc(s.sensors.rc),
         jammer(s.jammer),
+        spoofer(s.spoofer),
         stack(s.nav),
         imu_rate("imu", s.sensors.imu.rate_hz, s.physics_rate_hz),
         mag_rate("magnetometer", s.sensors.magnetometer.rate_hz, s.physics_rate_hz),
@@ -68,6 +70,7 @@ struct Trial::Impl {
       camera_rate = TaskRate("camera", s.camera.params.rate_hz, s.physics_rate_hz);
     }
     if (options.record_trajectory) recorder.Reserve(static_cast<std::size_t>(s.duration_s * s.record.rate_hz) + 1);
+    if (camera) result.vision_log.reserve(static_cast<std::size_t>(s.duration_s * s.camera.params.rate_hz) + 1);
     blackout_start = msgs::FromSeconds(s.camera.blackout_start_s);
     blackout_end = blackout_start + msgs::FromSeconds(s.camera.blackout_duration_s);
     if (!options.map_in.empty()) {
@@ -117,7 +120,7 @@ struct Trial::Impl {
     fs.destination = Eigen::Vector3d(destination.x() - nav_home.x(), destination.y() - nav_home.y(), destination.z());
     fs.p_est_nav = Eigen::Vector3d(est.p_WB.x() - nav_home.x(), est.p_WB.y() - nav_home.y(), est.p_WB.z());
     fs.mode = stack.state();
-    fs.gps_fix = stack.gps_fix();
+    fs.gps_fix = stack.gps_usable();
     fs.jammed = stack.mission().jammed();
     metrics.Observe(fs);
     if (options.record_trajectory) {
@@ -141,7 +144,7 @@ struct Trial::Impl {
     if (imu_rate.Due(tick)) imu_topic.Publish(imu.Sample(tr), tick);
     if (mag_rate.Due(tick)) mag_topic.Publish(mag.Sample(tr), tick);
     if (baro_rate.Due(tick)) baro_topic.Publish(baro.Sample(tr), tick);
-    if (gps_rate.Due(tick)) gps_topic.Publish(gps.Sample(tr, jammer.JamsGps(tr.p_WB, t)), tick);
+    if (gps_rate.Due(tick)) gps_topic.Publish(spoofer.Apply(gps.Sample(tr, jammer.JamsGps(tr.p_WB, t))), tick);
     if (rc_rate.Due(tick)) rc_topic.Publish(rc.Sample(tr, jammer.JamsRc(tr.p_WB, t), false), tick);
 
     // 3 camera: the frame shares the task's buffer; it is delivered this same tick.
@@ -156,7 +159,10 @@ struct Trial::Impl {
     baro_topic.Deliver(tick, [this](const msgs::BaroSample& m) { stack.OnBaro(m); });
     gps_topic.Deliver(tick, [this](const msgs::GpsFix& m) { stack.OnGps(m); });
     rc_topic.Deliver(tick, [this](const msgs::RcFrame& m) { stack.OnRc(m); });
-    camera_topic.Deliver(tick, [this](const msgs::Image& m) { stack.OnImage(m); });
+    camera_topic.Deliver(tick, [this, &tr](const msgs::Image& m) {
+      stack.OnImage(m);
+      if (const nav::VisualNavigation* vision = stack.vision()) LogFrame(*vision, tr);
+    });
     if (autopilot_rate.Due(tick)) stack.RunAutopilot(t);
     if (stabiliser_rate.Due(tick)) motors_topic.Publish(stack.RunStabiliser(t), tick);
     motors_topic.Deliver(tick, [this](const msgs::MotorCommand& m) { motors = m; });
@@ -165,6 +171,27 @@ struct Trial::Impl {
     if (record_rate.Due(tick)) Record(tr);
     CheckEnd(tr, tick);
     return !ended;
+  }
+
+  void LogFrame(const nav::VisualNavigation& vision, const physics::Truth& tr) {
+    const nav::FrameOutcome& o = vision.last_frame();
+    VisionLogRow r;
+    r.t = msgs::ToSeconds(o.t);
+    r.height_true_m = tr.p_WB.z() - home_W.z();
+    r.gps_good = o.gps_good;
+    r.flying = o.flying;
+    r.features = o.features;
+    r.localised = o.localised;
+    r.fix_accepted = o.fix_accepted;
+    r.fix_fused = o.fix_fused;
+    r.odometry = o.odometry;
+    r.matches = o.matches;
+    r.inliers = o.inliers;
+    r.reason = o.reason;
+    const Eigen::Vector2d nav_home = stack.mission().home_W();
+    const Eigen::Vector2d est_home = stack.estimate().p_WB.head<2>() - nav_home;
+    r.error_m = (est_home - (tr.p_WB - home_W).head<2>()).norm();
+    result.vision_log.push_back(std::move(r));
   }
 
   void CheckEnd(const physics::Truth& tr, std::int64_t tick) {
@@ -258,6 +285,7 @@ struct Trial::Impl {
   physics::Gps gps;
   physics::RcLink rc;
   physics::Jammer jammer;
+  physics::GpsSpoofer spoofer;
   nav::FlightStack stack;
   TaskRate imu_rate, mag_rate, baro_rate, gps_rate, rc_rate, autopilot_rate, stabiliser_rate, record_rate;
   Topic<msgs::ImuSample> imu_topic;

@@ -12,6 +12,7 @@
 #include "nav/mission/mission.h"
 #include "rig/scenario.h"
 #include "rig/trajectory_recorder.h"
+#include "rig/vision_log.h"
 
 namespace boomerang::rig {
 
@@ -32,6 +33,7 @@ struct TrialResult {
   std::string camera_backend;  // the EGL backend that drew them
   std::string video_path;      // where the video went, if one was asked for
   std::vector<Eigen::Vector2d> map_points_W;  // the nav's ground map at the end, world frame
+  std::vector<VisionLogRow> vision_log;       // one row per frame the nav received
 };
 
 struct TrialOptions {

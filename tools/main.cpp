@@ -8,10 +8,15 @@
 
 #include "rig/config/config_node.h"
 #include "rig/rate.h"
+#include <opencv2/core/utility.hpp>
+
 #include "nav/mapping/grid_map.h"
 #include "tools/bench_physics.h"
 #if BOOMERANG_WITH_EGL
+#include "render/data_path.h"
 #include "render/input_error.h"
+#include "tools/bench_closed_loop.h"
+#include "tools/bench_nav.h"
 #include "tools/bench_render.h"
 #include "tools/calibrate_command.h"
 #include "tools/render_command.h"
@@ -23,27 +28,35 @@ namespace {
 constexpr int kBadInput = 2;
 
 // The scenario the README's main command flies: the real orthophoto when the data pack
-// is found, else the generated world.
+// is found on the search path (BOOMERANG_DATA, ../shared/data, data/), else the
+// generated world.
 std::string MainScenario() {
   namespace fs = std::filesystem;
-  const char* candidates[] = {"data/scenarios/return_home_autzen.yaml", "data/scenarios/return_home_generated.yaml",
-                              "data/scenarios/jammer_loiter.yaml"};
-  for (const char* c : candidates) {
-    if (fs::exists(c)) return c;
+  bool have_autzen = false;
+#if BOOMERANG_WITH_EGL
+  for (const std::string& dir : boomerang::render::DataSearchPath()) {
+    have_autzen = have_autzen || fs::exists(fs::path(dir) / "ground/autzen/autzen.jpg");
   }
-  return candidates[2];
+#endif
+  if (have_autzen && fs::exists("data/scenarios/return_home_autzen.yaml")) return "data/scenarios/return_home_autzen.yaml";
+  if (fs::exists("data/scenarios/return_home_generated.yaml")) return "data/scenarios/return_home_generated.yaml";
+  return "data/scenarios/jammer_loiter.yaml";
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  // The nav's vision runs on one thread (trials run side by side instead, issue 6); its
+  // results do not depend on it, the timings do.
+  cv::setNumThreads(1);
   // CLI11 answers --help before it notices an unknown subcommand; scripts probing for a
   // benchmark must get a non-zero exit for one that does not exist.
   if (argc >= 3 && std::string(argv[1]) == "bench") {
     const std::string which = argv[2];
-    const bool known = which == "physics" || which == "render" || which[0] == '-';
+    const bool known = which == "physics" || which == "render" || which == "nav" || which == "closed-loop" ||
+                       which[0] == '-';
     if (!known) {
-      std::fprintf(stderr, "error: no benchmark '%s' (have: physics, render)\n", which.c_str());
+      std::fprintf(stderr, "error: no benchmark '%s' (have: physics, render, nav, closed-loop)\n", which.c_str());
       return kBadInput;
     }
   }
@@ -77,6 +90,19 @@ int main(int argc, char** argv) {
   bench_render_cmd->add_option("--altitude", bench_render.altitude_m, "height over the ground, m");
   bench_render_cmd->add_option("--camera", bench_render.camera, "camera YAML");
 
+  boomerang::tools::BenchNavOptions bench_nav;
+  CLI::App* bench_nav_cmd = bench->add_subcommand("nav", "per-frame time of each vision stage of the nav");
+  bench_nav_cmd->add_option("--scenario", bench_nav.scenario, "scenario (camera, world, nav params)");
+  bench_nav_cmd->add_option("--frames", bench_nav.frames, "frames along the route");
+  bench_nav_cmd->add_option("--repeats", bench_nav.repeats, "timed passes over the frames");
+
+  boomerang::tools::BenchClosedLoopOptions bench_loop;
+  CLI::App* bench_loop_cmd =
+      bench->add_subcommand("closed-loop", "real-time factor of the return-home mission vs bare Bullet + bare render + ORB");
+  bench_loop_cmd->add_option("--scenario", bench_loop.scenario, "return-home scenario over an orthophoto");
+  bench_loop_cmd->add_option("--rates", bench_loop.camera_rates_hz, "camera rates, Hz (default 10 20)");
+  bench_loop_cmd->add_option("--seed", bench_loop.seed, "trial seed");
+
   boomerang::tools::RenderCommandOptions render;
   CLI::App* render_cmd = app.add_subcommand("render", "render one camera frame to an image file");
   render_cmd->add_option("--world", render.world, "world YAML, a name in data/worlds/, or an orthophoto")->required();
@@ -94,6 +120,7 @@ int main(int argc, char** argv) {
   calibrate_cmd->add_option("--out", calibrate.out, "camera file to write (OpenCV YAML; ROS camera_info beside it)")->required();
   calibrate_cmd->add_flag("--free-k3", calibrate.free_k3, "estimate k3 too (held at 0 otherwise)");
   calibrate_cmd->add_option("--save-frames", calibrate.save_frames, "write the synthetic views as PNGs here");
+
 #endif
 
   CLI::App* main_scenario = app.add_subcommand("main-scenario", "print the scenario the README's main command flies");
@@ -111,6 +138,14 @@ int main(int argc, char** argv) {
 #if BOOMERANG_WITH_EGL
     if (bench_render_cmd->parsed()) {
       std::printf("%s\n", boomerang::tools::RunBenchRender(bench_render).dump(2).c_str());
+      return 0;
+    }
+    if (bench_nav_cmd->parsed()) {
+      std::printf("%s\n", boomerang::tools::RunBenchNav(bench_nav).dump(2).c_str());
+      return 0;
+    }
+    if (bench_loop_cmd->parsed()) {
+      std::printf("%s\n", boomerang::tools::RunBenchClosedLoop(bench_loop).dump(2).c_str());
       return 0;
     }
     if (render_cmd->parsed()) return boomerang::tools::RunRenderCommand(render);

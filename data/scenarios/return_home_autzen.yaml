@@ -22,7 +22,7 @@ jammer:
   start_time_s: 128
 control:
   profile: tuned
-  autopilot: {max_speed_mps: 10}
+  autopilot: {max_speed_mps: 10, max_tilt_deg: 15}  # a gentle tilt keeps the camera on mapped ground
 camera:
   enabled: true
   rate_hz: 10

@@ -179,6 +179,8 @@ class Eskf {
   double baro_bias() const { return b_baro_; }
   const Covariance& covariance() const { return P_; }
   const EskfCounters& counters() const { return counters_; }
+  // GPS position fixes refused by the gate since the last one accepted.
+  int gps_rejections_in_a_row() const { return gps_rejections_in_a_row_; }
   const EskfParams& params() const { return params_; }
   // 1-sigma of the horizontal position: sqrt of the larger eigenvalue of its 2x2 block.
   double HorizontalSigma() const;

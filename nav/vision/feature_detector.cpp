@@ -64,7 +64,13 @@ FeatureDetector::FeatureDetector(const FeatureDetectorParams& params) : params_(
   }
   // Candidates before thinning: enough that thinning and the grid still find max_features.
   const int candidates = std::min(4 * params.max_features, 400000);
-  orb_ = cv::ORB::create(candidates);
+  if (params.fast_threshold < 1 || params.fast_threshold > 255 || params.min_fast_threshold < 1 ||
+      params.max_fast_threshold > 255 || params.min_fast_threshold > params.max_fast_threshold) {
+    throw std::invalid_argument("FeatureDetectorParams: fast thresholds must be in [1, 255], min <= max");
+  }
+  fast_threshold_ = params.fast_threshold;
+  max_candidates_ = candidates;
+  orb_ = cv::ORB::create(candidates, 1.2f, 8, 31, 0, 2, cv::ORB::HARRIS_SCORE, 31, params.fast_threshold);
   const std::string& n = params.name;
   if (n == "ORB") {
     detector_ = orb_;
@@ -143,6 +149,15 @@ Features FeatureDetector::Detect(const cv::Mat& image) {
   }
   std::vector<cv::KeyPoint> candidates;
   detector_->detect(grey_, candidates);
+  if (params_.adapt_fast_threshold && params_.name == "ORB") {
+    const auto n = static_cast<int>(candidates.size());
+    if (n >= max_candidates_) {
+      fast_threshold_ = std::min(params_.max_fast_threshold, fast_threshold_ + 2);
+    } else if (2 * n < 3 * params_.max_features) {
+      fast_threshold_ = std::max(params_.min_fast_threshold, fast_threshold_ - 2);
+    }
+    orb_->setFastThreshold(fast_threshold_);
+  }
   Features out;
   out.keypoints = Select(std::move(candidates), grey_.size());
   if (params_.name != "ORB") {

@@ -28,6 +28,17 @@ struct FeatureDetectorParams {
   // max(1, max_features / (grid_cols * grid_rows)) points, strongest first. [1, 64] each.
   int grid_cols = 8;
   int grid_rows = 6;
+  // ORB's FAST corner threshold, grey levels (OpenCV's default 20). Soft imagery (a
+  // texture magnified at low altitude) needs less. [1, 255]; ORB only.
+  int fast_threshold = 20;
+  // ORB only: after each frame, move the threshold by 2 towards between 1.5x and 4x
+  // max_features candidates, within [min, max]: fewer corners are scored over busy
+  // ground (the cost of ORB grows with them), more are found where it is soft. The
+  // threshold of a frame depends on the frames before it, so keep one detector per
+  // camera stream. [1, 255], min <= max.
+  bool adapt_fast_threshold = false;
+  int min_fast_threshold = 5;
+  int max_fast_threshold = 40;
 };
 
 struct Features {
@@ -50,6 +61,8 @@ class FeatureDetector {
 
   static const std::vector<std::string>& DetectorNames();
   const FeatureDetectorParams& params() const { return params_; }
+  // The FAST threshold the next frame is detected with (ORB).
+  int fast_threshold() const { return fast_threshold_; }
 
  private:
   // Strongest first, at most per-cell and max_features, none closer than min_distance_px.
@@ -59,6 +72,8 @@ class FeatureDetector {
   cv::Ptr<cv::Feature2D> detector_;
   cv::Ptr<cv::ORB> orb_;  // descriptors (and detection when name is ORB)
   cv::Mat grey_;          // reused conversion buffer
+  int fast_threshold_ = 20;
+  int max_candidates_ = 0;
 };
 
 }  // namespace boomerang::nav

@@ -19,7 +19,10 @@
 namespace boomerang::nav {
 
 struct VisionFrontendParams {
-  FeatureDetectorParams detector;
+  // ORB with an adaptive FAST threshold: over busy ground it rises (ORB's cost grows
+  // with the corners it scores); at 10-40 m, where the orthophoto is magnified and soft,
+  // it falls to find corners at all.
+  FeatureDetectorParams detector{.max_features = 400, .adapt_fast_threshold = true};
   UndistorterParams undistort;
   GroundProjectorParams projection;
   // CLAHE clip limit; 0 turns contrast equalisation off. [0, 40].
@@ -53,6 +56,7 @@ class VisionFrontend {
                double height_m, std::vector<GroundFeature>& out);
 
   const Features& features() const { return features_; }
+  const FeatureDetector& detector() const { return detector_; }
   const VisionFrontendParams& params() const { return params_; }
   // The pinhole model of the prepared frames (undistorted: no distortion).
   const CameraIntrinsics& undistorted_intrinsics() const { return undistorted_; }

@@ -172,7 +172,9 @@ void BindVisualNavigation(ConfigNode& n, nav::VisualNavigationParams& p) {
   nav::FeatureDetectorParams& d = p.frontend.detector;
   n.GetChoice("detector", d.name, nav::FeatureDetector::DetectorNames());
   n.Get("max_features", d.max_features, Range::Between(1, 100000));
+  n.Get("adapt_fast_threshold", d.adapt_fast_threshold);
   n.Get("min_distance_px", d.min_distance_px, Range::Between(0, 1000));
+  n.Get("fast_threshold", d.fast_threshold, Range::Between(1, 255));
   n.Get("clahe_clip_limit", p.frontend.clahe_clip_limit, Range::Between(0, 40));
   n.Get("cell_size_m", p.map.cell_size_m, Range::Between(0.01, 10000));
   n.Get("max_points_per_cell", p.map.max_points_per_cell, Range::Between(1, 1000000));

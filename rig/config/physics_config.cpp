@@ -91,4 +91,18 @@ void BindJammer(ConfigNode& n, physics::JammerParams& p) {
   n.Finish();
 }
 
+void BindSpoofer(ConfigNode& n, physics::GpsSpooferParams& p) {
+  p.enabled = n.Has("offset_m");  // giving an offset turns it on
+  n.Get("enabled", p.enabled);
+  std::vector<double> offset;
+  n.Get("offset_m", offset);
+  if (!offset.empty()) {
+    if (offset.size() != 2) n.Fail("offset_m", "expected [east, north]");
+    p.offset_m = Eigen::Vector2d(offset[0], offset[1]);
+  }
+  n.Get("start_time_s", p.start_time_s, Range::Between(0, 9e9));
+  n.Get("ramp_s", p.ramp_s, Range::NonNegative());
+  n.Finish();
+}
+
 }  // namespace boomerang::rig

@@ -189,7 +189,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   for (const auto& o : overrides) root.ApplyOverride(o);
   // A misspelt top-level key is reported before any file it names is opened.
   static const char* const kSections[] = {"name", "description", "physics_rate_hz", "duration_s", "seed", "airframe",
-                                          "home", "environment", "sensors", "jammer", "control", "estimator",
+                                          "home", "environment", "sensors", "jammer", "spoofer", "control", "estimator",
                                           "mission", "nav", "camera", "world", "record"};
   for (auto it = root.yaml().begin(); it != root.yaml().end(); ++it) {
     const std::string key = it->first.Scalar();
@@ -225,6 +225,8 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   BindSensors(sensors, s.sensors);
   ConfigNode jammer = root.Child("jammer");
   BindJammer(jammer, s.jammer);
+  ConfigNode spoofer = root.Child("spoofer");
+  BindSpoofer(spoofer, s.spoofer);
   BindControl(root, s);
   ConfigNode est = root.Child("estimator");
   BindEstimator(est, s.nav.estimator);

@@ -16,6 +16,7 @@ void BindAirframe(ConfigNode& node, physics::AirframeParams& p);
 void BindEnvironment(ConfigNode& node, physics::EnvironmentParams& p);
 void BindSensors(ConfigNode& node, SensorSuiteParams& p);
 void BindJammer(ConfigNode& node, physics::JammerParams& p);
+void BindSpoofer(ConfigNode& node, physics::GpsSpooferParams& p);
 void BindPid(ConfigNode& node, nav::PidParams& p);
 void BindStabiliser(ConfigNode& node, nav::StabiliserParams& p);
 void BindAutopilot(ConfigNode& node, nav::PtpAutopilotParams& p);

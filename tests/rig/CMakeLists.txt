@@ -9,3 +9,11 @@ boomerang_test(rig_trial_alloc_tests
   SOURCES trial_alloc_test.cpp
   LINKS boomerang_rig boomerang_bullet
   LABELS rig)
+
+# Whole return-home missions with the camera (the navigation issue's acceptance runs).
+if(BOOMERANG_WITH_EGL)
+  boomerang_test(rig_mission_tests
+    SOURCES return_home_test.cpp
+    LINKS boomerang_rig boomerang_scenario
+    LABELS mission)
+endif()

@@ -1,3 +1,7 @@
 # The command line, end to end: exit codes, messages, files, determinism.
 add_test(NAME cli_contract COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:boomerang> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_contract PROPERTIES LABELS tools)
+if(BOOMERANG_WITH_EGL)
+  add_test(NAME map_files COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/map_file_test.sh $<TARGET_FILE:boomerang> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(map_files PROPERTIES LABELS tools)
+endif()

@@ -275,6 +275,46 @@ TEST_CASE("ESKF UpdatePosition2d applies the Kalman gain of a 1-D-like case", "[
   CHECK(f.UpdatePosition2d(Eigen::Vector2d(112, -8), R, 0) == UpdateStatus::kRejected);
 }
 
+TEST_CASE("ESKF UpdateVelocity2d applies the Kalman gain on the velocity only", "[eskf]") {
+  Eskf f;
+  msgs::ImuSample imu;
+  imu.specific_force_B = Eigen::Vector3d(0, 0, 9.80665);
+  msgs::MagSample mag;
+  mag.field_B = Eigen::Vector3d(0, 20e-6, -40e-6);
+  REQUIRE(f.Initialize(imu, mag, 0, Eigen::Vector3d(10, -5, 1), Eigen::Vector3d(2, 3, 0.1)));
+  const Eskf::Covariance P0 = f.covariance();
+  const double pv = P0(Eskf::kV, Eskf::kV);
+  const Eigen::Matrix2d R = 0.04 * Eigen::Matrix2d::Identity();
+  REQUIRE(f.UpdateVelocity2d(Eigen::Vector2d(0.2, -0.1), R, 0) == UpdateStatus::kAccepted);
+  const double k = pv / (pv + 0.04);
+  CHECK(f.v_W().x() == Approx(k * 0.2).margin(1e-12));
+  CHECK(f.v_W().y() == Approx(k * -0.1).margin(1e-12));
+  CHECK(f.v_W().z() == 0.0);
+  CHECK(f.p_W().x() == 10.0);  // no correlation yet between position and velocity
+  CHECK(f.covariance()(Eskf::kV, Eskf::kV) == Approx(pv * 0.04 / (pv + 0.04)).margin(1e-12));
+  CHECK(f.counters().velocity2d_accepted == 1);
+  CHECK(f.UpdateVelocity2d(Eigen::Vector2d(30.0, 0.0), R, 0) == UpdateStatus::kRejected);
+}
+
+TEST_CASE("ESKF ResetPosition2d takes the fix whatever the gate says", "[eskf]") {
+  Eskf f;
+  msgs::ImuSample imu;
+  imu.specific_force_B = Eigen::Vector3d(0, 0, 9.80665);
+  msgs::MagSample mag;
+  mag.field_B = Eigen::Vector3d(0, 20e-6, -40e-6);
+  REQUIRE(f.Initialize(imu, mag, 0, Eigen::Vector3d(10, -5, 1), Eigen::Vector3d(0.5, 0.5, 0.1)));
+  const Eigen::Matrix2d R = 0.25 * Eigen::Matrix2d::Identity();
+  CHECK(f.UpdatePosition2d(Eigen::Vector2d(60, 40), R, 0) == UpdateStatus::kRejected);
+  REQUIRE(f.ResetPosition2d(Eigen::Vector2d(60, 40), R, 0) == UpdateStatus::kReset);
+  CHECK(f.p_W().x() == 60.0);
+  CHECK(f.p_W().y() == 40.0);
+  CHECK(f.p_W().z() == 1.0);
+  CHECK(f.covariance()(0, 0) == 0.25);
+  CHECK(f.covariance()(0, 3) == 0.0);
+  CHECK(f.counters().position2d_resets == 1);
+  CHECK(f.UpdatePosition2d(Eigen::Vector2d(60.5, 40), R, 0) == UpdateStatus::kAccepted);
+}
+
 TEST_CASE("ESKF UpdateYaw and UpdateMag turn the heading toward the fix", "[eskf]") {
   EskfParams p;
   p.mag_declination_rad = 10.0 * kDeg;

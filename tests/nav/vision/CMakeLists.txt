@@ -4,8 +4,8 @@ boomerang_test(nav_vision_tests
   LINKS boomerang_nav_vision opencv_imgproc opencv_calib3d yaml-cpp
   LABELS nav)
 
-# Feature detection and ground projection (synthetic images, no renderer).
+# Feature detection, ground projection and the vision front end (synthetic images, no renderer).
 boomerang_test(nav_vision_features_tests
-  SOURCES feature_detector_test.cpp ground_projection_test.cpp
+  SOURCES feature_detector_test.cpp ground_projection_test.cpp vision_frontend_test.cpp
   LINKS boomerang_nav_vision opencv_imgproc opencv_calib3d
   LABELS nav)

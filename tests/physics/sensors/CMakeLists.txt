@@ -6,6 +6,7 @@ boomerang_test(sensors_tests
     gps_test.cpp
     imu_test.cpp
     isa_test.cpp
+    gps_spoofer_test.cpp
     jammer_test.cpp
     magnetometer_test.cpp
     rc_link_test.cpp

@@ -1,0 +1,124 @@
+// The acceptance runs: whole return-home missions, camera and vision on. Each
+// seed is its own test case, so ctest runs them side by side.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+
+#include "rig/config/scenario_config.h"
+#include "rig/trial.h"
+
+using namespace boomerang;
+
+namespace {
+std::string ScenarioPath(const std::string& name) {
+  return std::string(BOOMERANG_SOURCE_DIR) + "/data/scenarios/" + name + ".yaml";
+}
+
+bool HaveAutzen() {
+  return std::filesystem::exists(std::string(BOOMERANG_SOURCE_DIR) + "/../shared/data/ground/autzen/autzen.jpg") ||
+         (std::getenv("BOOMERANG_DATA") &&
+          std::filesystem::exists(std::string(std::getenv("BOOMERANG_DATA")) + "/ground/autzen/autzen.jpg"));
+}
+
+rig::TrialResult Fly(const std::string& name, std::uint64_t seed, const std::vector<std::string>& overrides = {}) {
+  const rig::Scenario s = rig::LoadScenario(ScenarioPath(name), overrides);
+  rig::TrialOptions options;
+  options.record_trajectory = false;
+  return rig::Trial(s, seed, options).Run();
+}
+
+double Metric(const rig::TrialResult& r, const char* key) {
+  REQUIRE(r.metrics.contains(key));
+  return r.metrics[key].get<double>();
+}
+
+// The bar for a return home: landed within 3 m of the take-off point, the
+// localisation RMSE (home frame) within 2 m, a map fix on 90 % of the GPS-less frames.
+void CheckReturnHome(const rig::TrialResult& r) {
+  INFO("outcome " << r.outcome << " (" << r.outcome_reason << "), metrics " << r.metrics.dump());
+  CHECK(r.outcome == "landed");
+  CHECK(r.home_error_m <= 3.0);
+  CHECK(Metric(r, "loc_rmse_m") <= 2.0);
+  CHECK(Metric(r, "fix_rate") >= 0.9);
+  CHECK(Metric(r, "gps_lost_at_m") > 400.0);
+  CHECK(Metric(r, "map_points") > 1000);
+  CHECK(Metric(r, "time_to_home_s") > 0.0);
+}
+}  // namespace
+
+#define RETURN_HOME_AUTZEN(seed)                                                                  \
+  TEST_CASE("return_home_autzen seed " #seed " lands home", "[mission][autzen]") {                \
+    if (!HaveAutzen()) {                                                                          \
+      WARN("Autzen data pack not found; skipped");                                                \
+      return;                                                                                     \
+    }                                                                                             \
+    CheckReturnHome(Fly("return_home_autzen", seed));                                             \
+  }
+RETURN_HOME_AUTZEN(1)
+RETURN_HOME_AUTZEN(2)
+RETURN_HOME_AUTZEN(3)
+RETURN_HOME_AUTZEN(4)
+RETURN_HOME_AUTZEN(5)
+
+#define RETURN_HOME_GENERATED(seed)                                                               \
+  TEST_CASE("return_home_generated seed " #seed " lands home", "[mission][generated]") {          \
+    CheckReturnHome(Fly("return_home_generated", seed));                                          \
+  }
+RETURN_HOME_GENERATED(1)
+RETURN_HOME_GENERATED(2)
+RETURN_HOME_GENERATED(3)
+RETURN_HOME_GENERATED(4)
+RETURN_HOME_GENERATED(5)
+
+TEST_CASE("no_gps_from_start flies its loop on the camera and lands within 5 m", "[mission]") {
+  const rig::TrialResult a = Fly("no_gps_from_start", 1);
+  INFO("outcome " << a.outcome << ", metrics " << a.metrics.dump());
+  CHECK(a.outcome == "landed");
+  CHECK(a.home_error_m <= 5.0);
+  CHECK(Metric(a, "odometry_fixes") > 50);
+  // Deterministic: the same seed again gives the same truth, tick for tick.
+  const rig::TrialResult b = Fly("no_gps_from_start", 1);
+  CHECK(a.state_hash == b.state_hash);
+}
+
+TEST_CASE("A 5 s camera blackout on the way home is bridged on dead reckoning", "[mission]") {
+  const std::string world = HaveAutzen() ? "return_home_autzen" : "return_home_generated";
+  const double start = HaveAutzen() ? 160.0 : 300.0;  // on the way home, GPS long gone
+  const rig::TrialResult r =
+      Fly(world, 1, {"camera.blackout.start_s=" + std::to_string(start), "camera.blackout.duration_s=5"});
+  INFO("outcome " << r.outcome << ", metrics " << r.metrics.dump());
+  CHECK(r.outcome == "landed");
+  CHECK(r.home_error_m <= 3.0);
+  CHECK(Metric(r, "loc_max_error_m") <= 5.0);
+  // No frame reached the nav for those 5 s; frames came right before and after.
+  int inside = 0, before = 0, after = 0;
+  for (const rig::VisionLogRow& row : r.vision_log) {
+    if (row.t >= start && row.t < start + 5.0) ++inside;
+    if (row.t >= start - 1.0 && row.t < start) ++before;
+    if (row.t >= start + 5.0 && row.t < start + 6.0) ++after;
+  }
+  CHECK(inside == 0);
+  CHECK(before == 10);
+  CHECK(after == 10);
+}
+
+TEST_CASE("A GPS that jumps away is caught on the map and the drone still comes home", "[mission][autzen]") {
+  if (!HaveAutzen()) {
+    WARN("Autzen data pack not found; skipped");
+    return;
+  }
+  const rig::TrialResult r = Fly("return_home_spoofed", 1);
+  INFO("outcome " << r.outcome << ", metrics " << r.metrics.dump());
+  // The jump comes at 100 s; the filter refuses it, the map agrees with the estimate.
+  REQUIRE(r.metrics.contains("spoof_detected_at_s"));
+  CHECK(Metric(r, "spoof_detected_at_s") >= 100.0);
+  CHECK(Metric(r, "spoof_detected_at_s") <= 101.5);
+  bool returned_for_spoofing = false;
+  for (const auto& e : r.events) {
+    returned_for_spoofing = returned_for_spoofing || e.reason.find("GPS spoofed") != std::string::npos;
+  }
+  CHECK(returned_for_spoofing);
+  CHECK(r.outcome == "landed");
+  CHECK(r.home_error_m <= 3.0);
+  CHECK(Metric(r, "loc_max_error_m") <= 5.0);
+}
