@@ -42,7 +42,8 @@ add_subdirectory(render)
 add_subdirectory(tools)
 
 # The nav stack sees messages only (DESIGN.md): checked on every configure.
-foreach(nav_target boomerang_nav boomerang_nav_control boomerang_nav_estimation boomerang_nav_mission boomerang_nav_vision)
+foreach(nav_target boomerang_nav boomerang_nav_control boomerang_nav_estimation boomerang_nav_mission boomerang_nav_vision
+                   boomerang_nav_localization boomerang_nav_mapping)
   boomerang_forbid_links(${nav_target} boomerang_physics boomerang_sensors boomerang_render boomerang_rig
                          boomerang_rig_core boomerang_scenario boomerang_config boomerang_calibration_target)
 endforeach()
