@@ -41,3 +41,4 @@ boomerang_library(boomerang_rig
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/config/render_config.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/calibration_target.cmake)
+add_subdirectory(detector_bench)

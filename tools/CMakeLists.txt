@@ -6,6 +6,9 @@ if(BOOMERANG_WITH_EGL)
   boomerang_library(boomerang_calibrate_tools
     SOURCES calibrate_command.cpp
     LINKS boomerang_calibration_target boomerang_nav_vision boomerang_render_config opencv_imgcodecs)
+  boomerang_library(boomerang_bench_detectors_tools
+    SOURCES bench_detectors_command.cpp
+    LINKS boomerang_detector_bench)
 endif()
 
 add_executable(boomerang main.cpp fly_command.cpp bench_physics.cpp)
@@ -16,7 +19,7 @@ boomerang_target_defaults(boomerang)
 target_link_libraries(boomerang PRIVATE boomerang_rig)
 if(BOOMERANG_WITH_EGL)
   target_compile_definitions(boomerang PRIVATE BOOMERANG_WITH_EGL=1)
-  target_link_libraries(boomerang PRIVATE boomerang_render_tools boomerang_calibrate_tools)
+  target_link_libraries(boomerang PRIVATE boomerang_render_tools boomerang_calibrate_tools boomerang_bench_detectors_tools)
 endif()
 if(TARGET CLI11::CLI11)
   target_link_libraries(boomerang PRIVATE CLI11::CLI11)

@@ -15,6 +15,7 @@
 #if BOOMERANG_WITH_EGL
 #include "render/data_path.h"
 #include "render/input_error.h"
+#include "tools/bench_detectors_command.h"
 #include "tools/bench_closed_loop.h"
 #include "tools/bench_nav.h"
 #include "tools/bench_render.h"
@@ -121,6 +122,17 @@ int main(int argc, char** argv) {
   calibrate_cmd->add_flag("--free-k3", calibrate.free_k3, "estimate k3 too (held at 0 otherwise)");
   calibrate_cmd->add_option("--save-frames", calibrate.save_frames, "write the synthetic views as PNGs here");
 
+  boomerang::tools::BenchDetectorsOptions bench_det;
+  CLI::App* bench_det_cmd = app.add_subcommand("bench-detectors", "feature-detector benchmark: the paper's Table 4 and more");
+  bench_det_cmd->add_option("--world", bench_det.worlds, "world (repeatable; default: autzen when found, and generated)");
+  bench_det_cmd->add_option("--detectors", bench_det.detectors, "comma-separated detectors, or all (default)");
+  bench_det_cmd->add_option("--out", bench_det.out, "output folder (default out/detectors)");
+  bench_det_cmd->add_option("--pair", bench_det.pair, "an external pair: A.png B.png")->expected(2);
+  bench_det_cmd->add_option("--homography", bench_det.homography, "H from A to B (OpenCV XML/YAML or Oxford 3-row text)");
+  bench_det_cmd->add_option("--families", bench_det.families, "comma-separated families (default all)");
+  bench_det_cmd->add_flag("--quick", bench_det.quick, "two levels per family");
+  bench_det_cmd->add_option("--repeats", bench_det.repeats, "timed detect() calls per frame (default 1)");
+  bench_det_cmd->add_flag("--quiet", bench_det.quiet, "print nothing on success");
 #endif
 
   CLI::App* main_scenario = app.add_subcommand("main-scenario", "print the scenario the README's main command flies");
@@ -150,6 +162,7 @@ int main(int argc, char** argv) {
     }
     if (render_cmd->parsed()) return boomerang::tools::RunRenderCommand(render);
     if (calibrate_cmd->parsed()) return boomerang::tools::RunCalibrate(calibrate);
+    if (bench_det_cmd->parsed()) return boomerang::tools::RunBenchDetectors(bench_det);
 #endif
     if (main_scenario->parsed()) {
       std::printf("%s\n", MainScenario().c_str());

@@ -6,6 +6,8 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
+#include "nav/vision/star_detector.h"
+
 namespace boomerang::nav {
 namespace {
 
@@ -47,8 +49,8 @@ std::string NameList() {
 }  // namespace
 
 const std::vector<std::string>& FeatureDetector::DetectorNames() {
-  static const std::vector<std::string> names = {"ORB",  "FAST",  "GFTT",  "SIFT", "MSER",
-                                                 "AGAST", "BRISK", "AKAZE", "KAZE"};
+  static const std::vector<std::string> names = {"ORB",   "FAST",  "GFTT",  "SIFT", "MSER", "AGAST",
+                                                 "BRISK", "AKAZE", "KAZE", "STAR", "HARRIS"};
   return names;
 }
 
@@ -90,6 +92,11 @@ FeatureDetector::FeatureDetector(const FeatureDetectorParams& params) : params_(
     detector_ = cv::AKAZE::create();
   } else if (n == "KAZE") {
     detector_ = cv::KAZE::create();
+  } else if (n == "STAR") {
+    detector_ = StarDetector::create();
+  } else if (n == "HARRIS") {
+    // GFTT's defaults with the Harris corner measure instead of the smaller eigenvalue.
+    detector_ = cv::GFTTDetector::create(candidates, 0.01, 1.0, 3, true, 0.04);
   } else {
     throw std::invalid_argument("FeatureDetectorParams.name '" + n + "' is unknown; valid: " + NameList());
   }

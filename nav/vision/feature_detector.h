@@ -16,8 +16,9 @@
 namespace boomerang::nav {
 
 struct FeatureDetectorParams {
-  // OpenCV detector: one of FeatureDetector::DetectorNames() (ORB, FAST, GFTT, SIFT, MSER,
-  // AGAST, BRISK, AKAZE, KAZE).
+  // Detector: one of FeatureDetector::DetectorNames() (ORB, FAST, GFTT, SIFT, MSER,
+  // AGAST, BRISK, AKAZE, KAZE from OpenCV; STAR, this project's CenSurE; HARRIS, GFTT
+  // with the Harris measure).
   std::string name = "ORB";
   // Most keypoints kept per frame. [1, 100000].
   int max_features = 500;

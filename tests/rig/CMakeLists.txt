@@ -17,3 +17,4 @@ if(BOOMERANG_WITH_EGL)
     LINKS boomerang_rig boomerang_scenario
     LABELS mission)
 endif()
+add_subdirectory(detector_bench)

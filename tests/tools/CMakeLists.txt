@@ -5,3 +5,9 @@ if(BOOMERANG_WITH_EGL)
   add_test(NAME map_files COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/map_file_test.sh $<TARGET_FILE:boomerang> ${PROJECT_SOURCE_DIR})
   set_tests_properties(map_files PROPERTIES LABELS tools)
 endif()
+
+# `boomerang bench-detectors` end to end (renders: EGL only).
+if(BOOMERANG_WITH_EGL)
+  add_test(NAME bench_detectors_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench_detectors_test.sh $<TARGET_FILE:boomerang> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(bench_detectors_cli PROPERTIES LABELS tools)
+endif()

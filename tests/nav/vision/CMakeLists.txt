@@ -9,3 +9,9 @@ boomerang_test(nav_vision_features_tests
   SOURCES feature_detector_test.cpp ground_projection_test.cpp vision_frontend_test.cpp
   LINKS boomerang_nav_vision opencv_imgproc opencv_calib3d
   LABELS nav)
+
+# The STAR (CenSurE) detector: filter sums, blob scale, line rejection, rotation invariance.
+boomerang_test(nav_vision_star_tests
+  SOURCES star_detector_test.cpp
+  LINKS boomerang_nav_vision opencv_imgproc
+  LABELS nav)
