@@ -35,6 +35,12 @@ double Metric(const rig::TrialResult& r, const char* key) {
 // The issue's bar for a return home: landed within 3 m of the take-off point, the
 // localisation RMSE (home frame) within 2 m, a map fix on 90 % of the GPS-less frames.
 void CheckReturnHome(const rig::TrialResult& r) {
+  // Reported on success too: the figures the issue asks for, per seed, in the test log.
+  WARN(r.scenario << " seed " << r.seed << ": " << r.outcome << ", home_error_m " << r.home_error_m << ", loc_rmse_m "
+                  << r.metrics.value("loc_rmse_m", -1.0) << ", loc_max_error_m " << r.metrics.value("loc_max_error_m", -1.0)
+                  << ", loc_abs_rmse_m " << r.metrics.value("loc_abs_rmse_m", -1.0) << ", fix_rate "
+                  << r.metrics.value("fix_rate", -1.0) << ", time_to_home_s " << r.metrics.value("time_to_home_s", -1.0)
+                  << ", gps_lost_at_m " << r.metrics.value("gps_lost_at_m", -1.0));
   INFO("outcome " << r.outcome << " (" << r.outcome_reason << "), metrics " << r.metrics.dump());
   CHECK(r.outcome == "landed");
   CHECK(r.home_error_m <= 3.0);
