@@ -49,7 +49,11 @@ class DrydenTurbulence {
 
   // Advances one step and returns the gust air velocity in the world frame (ENU), m/s.
   // height_m: above the ground; airspeed_mps: the vehicle's speed against the mean wind.
+  // Both are read only on the steps where refresh_due(), so a caller may skip working
+  // them out on the others.
   const Eigen::Vector3d& Step(double height_m, double airspeed_mps);
+  // True when the next Step recomputes the height- and airspeed-dependent coefficients.
+  bool refresh_due() const { return ticks_to_refresh_ == 0; }
 
   const Eigen::Vector3d& gust_W() const { return gust_W_; }
   const Eigen::Vector3d& gust_uvw() const { return gust_uvw_; }  // (u, v, w), m/s

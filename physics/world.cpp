@@ -66,34 +66,44 @@ World& World::operator=(World&&) noexcept = default;
 const Truth& World::Step(const std::array<double, msgs::kMotorCount>& motor_power) {
   btRigidBody& body = scene_->body();
   const btMatrix3x3& R_WB = body.getCenterOfMassTransform().getBasis();
-  const btVector3 z_B_W = R_WB.getColumn(2);
   const btVector3& v_WB = body.getLinearVelocity();
 
   Eigen::Vector3d wind_W = steady_wind_W_;
   if (turbulence_enabled_) {
-    const Eigen::Vector3d v_rel_mean = ToEigen(v_WB) - steady_wind_W_;
-    wind_W += turbulence_.Step(body.getCenterOfMassPosition().z(), v_rel_mean.norm());
+    // The filter reads the airspeed only when it refreshes its coefficients (every 10 ms).
+    const double airspeed = turbulence_.refresh_due() ? (ToEigen(v_WB) - steady_wind_W_).norm() : 0.0;
+    wind_W += turbulence_.Step(body.getCenterOfMassPosition().z(), airspeed);
   }
 
-  // Thrust at each arm (so differential thrust makes the roll and pitch torques), and the
-  // propellers' reaction torques about the body's z axis.
-  double yaw_torque = 0.0;
+  // Each motor's thrust acts at its own arm, so differential thrust makes the roll and
+  // pitch torques: the thrust (0, 0, f) at the hub p_BM = (x, y, z) has the moment
+  // p_BM x (0, 0, f) = (y f, -x f, 0) about the centre of mass. The moments and the
+  // propellers' reaction torques about z_B are summed in the body frame and rotated into
+  // the world once: the same force and torque as a Bullet applyForce per arm (which
+  // rotates each arm into the world and crosses it there), up to the order of the sums.
+  double thrust = 0.0;
+  btVector3 torque_B(0.0, 0.0, 0.0);
   for (int i = 0; i < msgs::kMotorCount; ++i) {
     Motor& motor = motors_[i];
     motor.Step(motor_power[i], dt_s_);
-    body.applyForce(z_B_W * motor.Thrust(), R_WB * ToBt(mounts_[i].p_BM));
-    yaw_torque -= mounts_[i].spin_direction * motor.ReactionTorque();
+    const double f = motor.Thrust();
+    const Eigen::Vector3d& p_BM = mounts_[i].p_BM;
+    thrust += f;
+    torque_B.setX(torque_B.x() + p_BM.y() * f);
+    torque_B.setY(torque_B.y() - p_BM.x() * f);
+    torque_B.setZ(torque_B.z() - mounts_[i].spin_direction * motor.ReactionTorque());
   }
-  body.applyTorque(z_B_W * yaw_torque);
+  body.applyTorque(R_WB * torque_B);
 
-  // Drag on the velocity relative to the air, per body axis. v * R is R^T v.
+  // Drag on the velocity relative to the air, per body axis. v * R is R^T v. It and the
+  // thrust (along z_B) make one central force, rotated into the world once.
   const btVector3 v_air_B = (v_WB - ToBt(wind_W)) * R_WB;
   const double airspeed = v_air_B.length();
   const Eigen::Vector3d& lin = airframe_.linear_drag_n_per_mps;
-  const btVector3 drag_B(-(lin.x() + quadratic_drag_.x() * airspeed) * v_air_B.x(),
-                         -(lin.y() + quadratic_drag_.y() * airspeed) * v_air_B.y(),
-                         -(lin.z() + quadratic_drag_.z() * airspeed) * v_air_B.z());
-  body.applyCentralForce(R_WB * drag_B);
+  const btVector3 force_B(-(lin.x() + quadratic_drag_.x() * airspeed) * v_air_B.x(),
+                          -(lin.y() + quadratic_drag_.y() * airspeed) * v_air_B.y(),
+                          thrust - (lin.z() + quadratic_drag_.z() * airspeed) * v_air_B.z());
+  body.applyCentralForce(R_WB * force_B);
 
   scene_->Step();
   ++tick_;

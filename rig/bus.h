@@ -21,8 +21,13 @@ class Topic {
   std::int64_t latency_ticks() const { return latency_ticks_; }
 
   void Publish(const T& msg, std::int64_t now_tick) {
-    if (size_ == ring_.size()) throw std::logic_error(name_ + ": queue full (nobody reads this topic?)");
-    Slot& s = ring_[(head_ + size_) % ring_.size()];
+    const std::size_t capacity = ring_.size();
+    if (size_ == capacity) throw std::logic_error(name_ + ": queue full (nobody reads this topic?)");
+    // Ring indices wrap by a compare, not a modulo: a division per message would cost more
+    // than the copy.
+    std::size_t tail = head_ + size_;
+    if (tail >= capacity) tail -= capacity;
+    Slot& s = ring_[tail];
     s.deliver_tick = now_tick + latency_ticks_;
     s.msg = msg;
     ++size_;
@@ -34,7 +39,7 @@ class Topic {
   void Deliver(std::int64_t now_tick, F&& f) {
     while (size_ > 0 && ring_[head_].deliver_tick <= now_tick) {
       const T& msg = ring_[head_].msg;
-      head_ = (head_ + 1) % ring_.size();
+      if (++head_ == ring_.size()) head_ = 0;
       --size_;
       last_ = msg;
       has_last_ = true;

@@ -4,43 +4,28 @@
 
 namespace boomerang {
 
-namespace {
-std::uint64_t RotL(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+namespace rng_detail {
 
-// Ziggurat tables for the standard normal (Marsaglia & Tsang 2000, 128 layers). Built
-// once from exp/log; the same binary and libm give the same tables.
-struct ZigguratTables {
-  static constexpr int kLayers = 128;
-  static constexpr double kR = 3.442619855899;           // start of the tail
-  static constexpr double kV = 9.91256303526217e-3;      // area of each layer
-  std::array<std::int64_t, kLayers> k{};
-  std::array<double, kLayers> w{};
-  std::array<double, kLayers> f{};
-  ZigguratTables() {
-    const double m1 = 2147483648.0;  // 2^31
-    double dn = kR, tn = dn;
-    const double q = kV / std::exp(-0.5 * dn * dn);
-    k[0] = static_cast<std::int64_t>((dn / q) * m1);
-    k[1] = 0;
-    w[0] = q / m1;
-    w[kLayers - 1] = dn / m1;
-    f[0] = 1.0;
-    f[kLayers - 1] = std::exp(-0.5 * dn * dn);
-    for (int i = kLayers - 2; i >= 1; --i) {
-      dn = std::sqrt(-2.0 * std::log(kV / dn + std::exp(-0.5 * dn * dn)));
-      k[i + 1] = static_cast<std::int64_t>((dn / tn) * m1);
-      tn = dn;
-      f[i] = std::exp(-0.5 * dn * dn);
-      w[i] = dn / m1;
-    }
+ZigguratTables::ZigguratTables() {
+  const double m1 = 2147483648.0;  // 2^31
+  double dn = kR, tn = dn;
+  const double q = kV / std::exp(-0.5 * dn * dn);
+  k[0] = static_cast<std::int64_t>((dn / q) * m1);
+  k[1] = 0;
+  w[0] = q / m1;
+  w[kLayers - 1] = dn / m1;
+  f[0] = 1.0;
+  f[kLayers - 1] = std::exp(-0.5 * dn * dn);
+  for (int i = kLayers - 2; i >= 1; --i) {
+    dn = std::sqrt(-2.0 * std::log(kV / dn + std::exp(-0.5 * dn * dn)));
+    k[i + 1] = static_cast<std::int64_t>((dn / tn) * m1);
+    tn = dn;
+    f[i] = std::exp(-0.5 * dn * dn);
+    w[i] = dn / m1;
   }
-};
-
-const ZigguratTables& Ziggurat() {
-  static const ZigguratTables tables;
-  return tables;
 }
-}  // namespace
+
+}  // namespace rng_detail
 
 std::uint64_t HashName(std::string_view name) {
   std::uint64_t h = 0xcbf29ce484222325ULL;
@@ -71,32 +56,9 @@ Rng::Rng(std::uint64_t seed) {
   }
 }
 
-std::uint64_t Rng::NextU64() {
-  const std::uint64_t result = RotL(s_[1] * 5, 7) * 9;
-  const std::uint64_t t = s_[1] << 17;
-  s_[2] ^= s_[0];
-  s_[3] ^= s_[1];
-  s_[1] ^= s_[2];
-  s_[0] ^= s_[3];
-  s_[2] ^= t;
-  s_[3] = RotL(s_[3], 45);
-  return result;
-}
-
-double Rng::Uniform01() { return static_cast<double>(NextU64() >> 11) * 0x1.0p-53; }
-
-double Rng::Normal() {
-  const ZigguratTables& z = Ziggurat();
-  // Layer index and the signed 32-bit abscissa from separate bits of one draw.
-  const std::uint64_t u = NextU64();
-  const int iz = static_cast<int>(u & (ZigguratTables::kLayers - 1));
-  const std::int64_t hz = static_cast<std::int32_t>(static_cast<std::uint32_t>(u >> 32));
-  if ((hz < 0 ? -hz : hz) < z.k[iz]) return static_cast<double>(hz) * z.w[iz];
-  return NormalTail(hz, iz);
-}
-
 double Rng::NormalTail(std::int64_t hz, int iz) {
-  const ZigguratTables& z = Ziggurat();
+  using rng_detail::ZigguratTables;
+  const ZigguratTables& z = rng_detail::Ziggurat();
   for (;;) {
     const double x = static_cast<double>(hz) * z.w[iz];
     if (iz == 0) {  // the tail beyond R, by Marsaglia's exponential method

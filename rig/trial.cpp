@@ -259,13 +259,15 @@ struct Trial::Impl {
     m["map_cells"] = ms.cells;
     m["map_points"] = ms.points;
     m["map_bytes"] = ms.bytes;
-    // From the turn home (jam detected) to touchdown.
-    double jam_t = -1.0, landed_t = -1.0;
+    // From the loss of the GPS (in flight; the take-off when there never was one) to
+    // touchdown.
+    double landed_t = -1.0;
     for (const nav::MissionEvent& e : stack.mission().events()) {
-      if (e.to == msgs::NavState::kReturn && jam_t < 0.0) jam_t = msgs::ToSeconds(e.t);
       if (e.to == msgs::NavState::kLanded) landed_t = msgs::ToSeconds(e.t);
     }
-    if (jam_t >= 0.0 && landed_t >= jam_t) m["time_to_home_s"] = std::round(1e3 * (landed_t - jam_t)) / 1e3;
+    if (m.contains("gps_lost_at_s") && landed_t >= m["gps_lost_at_s"].get<double>()) {
+      m["time_to_home_s"] = std::round(1e3 * (landed_t - m["gps_lost_at_s"].get<double>())) / 1e3;
+    }
     const Eigen::Vector2d o = NavToWorld();
     result.map_points_W.reserve(ms.points);
     for (const auto& [key, cell] : vision.map().cells()) {

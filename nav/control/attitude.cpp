@@ -6,13 +6,26 @@
 
 namespace boomerang::nav {
 
-EulerZyx ToEulerZyx(const Eigen::Quaterniond& q_WB) {
-  const Eigen::Matrix3d R = q_WB.normalized().toRotationMatrix();
+namespace {
+EulerZyx EulerOf(const Eigen::Matrix3d& R) {
   EulerZyx e;
   e.roll = std::atan2(R(2, 1), R(2, 2));
   e.pitch = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
   e.yaw = std::atan2(R(1, 0), R(0, 0));
   return e;
+}
+}  // namespace
+
+EulerZyx ToEulerZyx(const Eigen::Quaterniond& q_WB) { return EulerOf(q_WB.normalized().toRotationMatrix()); }
+
+double YawZyx(const Eigen::Quaterniond& q_WB) {
+  const Eigen::Matrix3d R = q_WB.normalized().toRotationMatrix();
+  return std::atan2(R(1, 0), R(0, 0));
+}
+
+EulerTilt ToEulerZyxAndCosTilt(const Eigen::Quaterniond& q_WB) {
+  const Eigen::Matrix3d R = q_WB.normalized().toRotationMatrix();
+  return {EulerOf(R), R(2, 2)};
 }
 
 Eigen::Quaterniond FromEulerZyx(const EulerZyx& e) {
@@ -22,6 +35,9 @@ Eigen::Quaterniond FromEulerZyx(const EulerZyx& e) {
 }
 
 double WrapAngle(double a) {
+  // Already inside: remainder(a, 2 pi) is a itself (exactly; at a = pi the tie goes to the
+  // even quotient 0). Saves the libm call, which also saves and restores the FP environment.
+  if (a > -std::numbers::pi && a <= std::numbers::pi) return a;
   constexpr double kTwoPi = 2.0 * std::numbers::pi;
   double w = std::remainder(a, kTwoPi);  // [-pi, pi]
   if (w <= -std::numbers::pi) w += kTwoPi;

@@ -14,6 +14,8 @@ struct EulerZyx {
 };
 
 EulerZyx ToEulerZyx(const Eigen::Quaterniond& q_WB);
+// ToEulerZyx(q_WB).yaw alone, bit for bit, without the roll and pitch it would not use.
+double YawZyx(const Eigen::Quaterniond& q_WB);
 Eigen::Quaterniond FromEulerZyx(const EulerZyx& e);
 
 // Wraps an angle to (-pi, pi].
@@ -21,5 +23,13 @@ double WrapAngle(double a);
 
 // Cosine of the angle between body z and world z (1 when level).
 double CosTilt(const Eigen::Quaterniond& q_WB);
+
+// ToEulerZyx and CosTilt of one quaternion, normalised once: the same bits as the two
+// calls, for the stabiliser that needs both at every step.
+struct EulerTilt {
+  EulerZyx euler;
+  double cos_tilt = 1.0;
+};
+EulerTilt ToEulerZyxAndCosTilt(const Eigen::Quaterniond& q_WB);
 
 }  // namespace boomerang::nav

@@ -203,10 +203,26 @@ bool Mixer::MixUnsaturated(const BodyWrench& desired, const Vec4& d_rp, WrenchMi
   return true;
 }
 
+bool Mixer::RollPitchInFull(const Vec4& d_rp) const {
+  // RollPitchScale(d_rp) == 1 without its divisions: coef <= f_max_over_a_[j] makes the
+  // quotient f_max_over_a_[j] / coef >= 1 after rounding too (1 is representable and
+  // rounding is monotonic), so every pair that passes leaves k at 1. A pair that fails
+  // may still round to 1: the exact computation decides.
+  Vec4 r;
+  for (int i = 0; i < kN; ++i) r[i] = d_rp[i] / a_[i];
+  for (int i = 0; i < kN; ++i) {
+    for (int j = 0; j < kN; ++j) {
+      const double coef = r[j] - r[i];
+      if (coef > 0.0 && !(coef <= f_max_over_a_[j])) return RollPitchScale(d_rp) == 1.0;
+    }
+  }
+  return true;
+}
+
 WrenchMix Mixer::MixWrench(const BodyWrench& desired) const {
   const Vec4 d_rp = desired.torque_B.x() * b_ + desired.torque_B.y() * c_;
   WrenchMix out;
-  if (RollPitchScale(d_rp) == 1.0 && MixUnsaturated(desired, d_rp, &out)) return out;
+  if (RollPitchInFull(d_rp) && MixUnsaturated(desired, d_rp, &out)) return out;
   return MixWrenchPrioritised(desired);
 }
 

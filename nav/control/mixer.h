@@ -107,6 +107,8 @@ class Mixer {
   double YawTorque(const Vec4& f) const;
   // Roll/pitch scale k of the priority solve (1 = in full).
   double RollPitchScale(const Vec4& d_rp) const;
+  // RollPitchScale(d_rp) == 1, decided without its divisions where it can be.
+  bool RollPitchInFull(const Vec4& d_rp) const;
   // The unsaturated solution with the commanded collective; false when a motor would
   // leave 0..f_max (or the yaw solve does not converge): then the priority solve runs.
   bool MixUnsaturated(const BodyWrench& desired, const Vec4& d_rp, WrenchMix* out) const;

@@ -51,6 +51,7 @@ void AccelToTilt(const Eigen::Vector2d& a_W, double yaw, double* roll, double* p
 PtpAutopilot::PtpAutopilot(const PtpAutopilotParams& params)
     : params_((ValidatePtpAutopilotParams(params), params)),
       dt_(1.0 / params_.rate_hz),
+      a_max_(kGravity * std::tan(params_.max_tilt_rad)),
       x_position_(params_.x_position),
       x_speed_(params_.x_speed),
       x_accel_(params_.x_accel),
@@ -77,7 +78,7 @@ void PtpAutopilot::SetDestination(const Eigen::Vector3d& p_W) {
 msgs::AttitudeHeightCommand PtpAutopilot::Update(const msgs::NavEstimate& est, msgs::TimeNs t) {
   const PtpAutopilotParams& p = params_;
   if (latch_yaw_) {
-    yaw_sp_ = p.yaw_mode == PtpYawMode::kFixed ? p.yaw_rad : ToEulerZyx(est.q_WB).yaw;
+    yaw_sp_ = p.yaw_mode == PtpYawMode::kFixed ? p.yaw_rad : YawZyx(est.q_WB);
     latch_yaw_ = false;
   }
   msgs::AttitudeHeightCommand cmd;
@@ -112,12 +113,12 @@ msgs::AttitudeHeightCommand PtpAutopilot::Update(const msgs::NavEstimate& est, m
   Eigen::Vector2d a_cmd(
       p.accel_output_scale * (x_accel_.Update(ax_sp, est.a_WB.x() * acs, dt) + p.accel_feedforward * ax_sp),
       p.accel_output_scale * (north_accel_.Update(an_sp, est.a_WB.y() * acs, dt) + p.accel_feedforward * an_sp));
-  const double a_max = kGravity * std::tan(p.max_tilt_rad);
+  const double a_max = a_max_;
   const double a_norm = a_cmd.norm();
   tilt_limited_ = a_norm > a_max;
   if (tilt_limited_) a_cmd *= a_max / a_norm;
   accel_command_ = a_cmd;
-  AccelToTilt(a_cmd, ToEulerZyx(est.q_WB).yaw, &cmd.roll, &cmd.pitch);
+  AccelToTilt(a_cmd, YawZyx(est.q_WB), &cmd.roll, &cmd.pitch);
   return cmd;
 }
 

@@ -69,6 +69,7 @@ class PtpAutopilot {
  private:
   PtpAutopilotParams params_;
   double dt_;
+  double a_max_;  // m/s^2, the horizontal acceleration at max_tilt_rad
   Pid x_position_, x_speed_, x_accel_, north_position_, north_speed_, north_accel_;
   bool has_destination_ = false;
   Eigen::Vector3d destination_ = Eigen::Vector3d::Zero();

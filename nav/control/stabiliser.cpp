@@ -73,7 +73,8 @@ msgs::MotorCommand Stabiliser::Update(const msgs::NavEstimate& est, const msgs::
                                       msgs::TimeNs t) {
   const StabiliserParams& p = params_;
   const double dt = dt_;
-  const EulerZyx att = ToEulerZyx(est.q_WB);
+  const EulerTilt attitude = ToEulerZyxAndCosTilt(est.q_WB);
+  const EulerZyx& att = attitude.euler;
 
   // Angle loops -> rate setpoints (rate-loop units).
   const double as = p.angle_scale;
@@ -100,7 +101,7 @@ msgs::MotorCommand Stabiliser::Update(const msgs::NavEstimate& est, const msgs::
   const double accel_sp = height_speed_.Update(speed_sp, est.v_WB.z() * p.speed_scale, dt);
   const double collective = height_accel_.Update(accel_sp, est.a_WB.z() * p.accel_scale, dt) +
                             p.height_accel_feedforward * accel_sp;
-  const double cos_tilt = std::max(CosTilt(est.q_WB), kMinCosTilt);
+  const double cos_tilt = std::max(attitude.cos_tilt, kMinCosTilt);
 
   msgs::MotorCommand out;
   out.t_sample = t;

@@ -30,3 +30,18 @@ TEST_CASE("BareBullet: by default the body falls freely, clear of the ground", "
   CHECK(z0 > 1e5);
   CHECK(z0 - bare.p_WB().z() == Approx(0.5 * 9.80665 * 1.0 * 1.001).epsilon(1e-6));
 }
+
+TEST_CASE("BareBullet: w_W0 starts the body turning, and it keeps turning", "[physics][bare_bullet]") {
+  const Eigen::Vector3d w0(0.05, -0.03, 0.02);
+  BareBulletWorld turning(AirframeParams{}, EnvironmentParams{}, 0.001, Eigen::Vector3d(0, 0, 1e6), 0.0, w0);
+  BareBulletWorld still(AirframeParams{}, EnvironmentParams{}, 0.001);
+  for (int k = 0; k < 1000; ++k) {
+    turning.Step();
+    still.Step();
+  }
+  // No damping and no torque: the energy stays, so |w| only trades between the axes
+  // (the inertia is not spherical) and stays close to where it started.
+  CHECK(turning.w_WB().norm() == Approx(w0.norm()).epsilon(0.05));
+  CHECK(still.w_WB().norm() == 0.0);
+  CHECK(turning.p_WB().z() == still.p_WB().z());  // the turn does not change the fall
+}

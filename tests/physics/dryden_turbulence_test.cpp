@@ -2,6 +2,7 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 using namespace boomerang::physics;
@@ -90,4 +91,25 @@ TEST_CASE("Dryden: gust axes follow the mean wind and the filter is deterministi
   params.w20_mps = 0.0;
   DrydenTurbulence calm(params, 0.001, 0.0, Rng::Stream(1, "t"));
   CHECK(calm.Step(20.0, 5.0).norm() == 0.0);
+}
+
+TEST_CASE("Dryden: height and airspeed are read only on refresh steps", "[physics][dryden]") {
+  // World skips the airspeed's square root on the other steps: what it passes there must
+  // not matter, and refresh_due must say exactly when it does.
+  TurbulenceParams params;
+  params.enabled = true;
+  params.w20_mps = 8.0;
+  params.refresh_period_s = 0.01;
+  DrydenTurbulence a(params, 0.001, 250.0, Rng::Stream(4, "t"));
+  DrydenTurbulence b(params, 0.001, 250.0, Rng::Stream(4, "t"));
+  int refreshes = 0;
+  for (int k = 0; k < 3000; ++k) {
+    const double h = 5.0 + 0.01 * k, v = 2.0 + std::sin(0.003 * k);
+    const bool due = b.refresh_due();
+    REQUIRE(due == (k % 10 == 0));
+    refreshes += due;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    REQUIRE(a.Step(h, v) == b.Step(due ? h : nan, due ? v : nan));
+  }
+  CHECK(refreshes == 300);
 }

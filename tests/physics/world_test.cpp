@@ -134,6 +134,37 @@ TEST_CASE("World: differential thrust at the arms rolls and pitches the right wa
   }
 }
 
+TEST_CASE("World: each motor's thrust acts at its own arm, exactly (one step from rest)", "[physics][world]") {
+  // From rest there is no gyroscopic term, so one Bullet step gives w_B = dt I^-1 tau_B and
+  // v = dt (F / m + g) with tau_B = sum p_BM x (0, 0, f) - spin Q z_B: any error in the arm
+  // moments, their signs or the reaction torques shows, whatever the heading.
+  for (TorqueModel model : {TorqueModel::kLinear, TorqueModel::kQuadratic}) {
+    AirframeParams airframe = NoDragNoLag();
+    airframe.motor.torque_model = model;
+    const double dt = 0.001;
+    World world(airframe, EnvironmentParams{}, dt, Rng::Stream(1, "t"), {3.0, -2.0, 10.0}, 0.7);
+    const Powers power{0.55, 0.8, 0.62, 0.71};
+    const Eigen::Quaterniond q0 = world.truth().q_WB;
+    const Truth& t = world.Step(power);
+    Eigen::Vector3d tau_B = Eigen::Vector3d::Zero();
+    double thrust = 0.0;
+    for (int i = 0; i < 4; ++i) {
+      Motor motor(airframe.motor);
+      motor.Step(power[i], dt);
+      const MotorMount& m = world.motor_mounts()[i];
+      thrust += motor.Thrust();
+      tau_B += m.p_BM.cross(Eigen::Vector3d(0.0, 0.0, motor.Thrust()));
+      tau_B.z() -= m.spin_direction * motor.ReactionTorque();
+    }
+    const Eigen::Vector3d w_expected = dt * tau_B.cwiseQuotient(airframe.inertia_kgm2);
+    INFO("torque model " << TorqueModelName(model));
+    for (int a = 0; a < 3; ++a) CHECK(t.w_WB_B[a] == Approx(w_expected[a]).epsilon(1e-9).margin(1e-15));
+    const Eigen::Vector3d v_expected = dt * (q0 * Eigen::Vector3d(0.0, 0.0, thrust / airframe.mass_kg) -
+                                             Eigen::Vector3d(0.0, 0.0, kG));
+    for (int a = 0; a < 3; ++a) CHECK(t.v_WB[a] == Approx(v_expected[a]).epsilon(1e-9).margin(1e-15));
+  }
+}
+
 TEST_CASE("World: CCW motors speeding up yaw the body clockwise (negative z)", "[physics][world]") {
   for (TorqueModel model : {TorqueModel::kLinear, TorqueModel::kQuadratic}) {
     AirframeParams airframe = NoDragNoLag();

@@ -2,6 +2,8 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 using boomerang::Rng;
 
@@ -81,4 +83,29 @@ TEST_CASE("UniformInt covers its range without bias", "[rng]") {
   int counts[7] = {};
   for (int i = 0; i < 70000; ++i) counts[r.UniformInt(7)]++;
   for (int c : counts) CHECK(c == Approx(10000).epsilon(0.05));
+}
+
+TEST_CASE("Normal() is pinned to its reference sequence, tail draws included", "[rng]") {
+  // Recorded from the out-of-line implementation before the fast path moved inline: a
+  // change here silently changes every sensor's noise and every golden hash.
+  Rng r = Rng::Stream(42, "pin");
+  CHECK(r.Normal() == -0x1.9961f96693668p-2);
+  CHECK(r.Normal() == -0x1.727d7cb57b889p-5);
+  CHECK(r.Normal() == -0x1.03f03190eceb9p+0);
+  CHECK(r.Normal() == -0x1.1d33dba696ab2p-2);
+  // FNV-1a over the bytes of the next 10^5 draws: 56 of them come from the tail beyond R.
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  int tail = 0;
+  for (int i = 0; i < 100000; ++i) {
+    const double z = r.Normal();
+    tail += std::abs(z) > 3.442619855899;
+    std::uint64_t bits;
+    std::memcpy(&bits, &z, sizeof bits);
+    for (int k = 0; k < 8; ++k) {
+      h ^= (bits >> (8 * k)) & 0xffu;
+      h *= 0x100000001b3ULL;
+    }
+  }
+  CHECK(tail == 56);
+  CHECK(h == 0xa79514edc0fdad70ULL);
 }

@@ -226,3 +226,32 @@ TEST_CASE("Saturated wrenches still get the priority solve", "[mixer]") {
     }
   }
 }
+
+TEST_CASE("At the roll/pitch limit the fast path's check agrees with the priority solve", "[mixer]") {
+  // MixWrench decides "roll/pitch in full" without RollPitchScale's divisions; right at
+  // the limit, where that decision can go either way by an ulp, both must still agree.
+  for (TorqueModel model : {TorqueModel::kLinear, TorqueModel::kQuadratic}) {
+    const Mixer m(Params(model));
+    for (const Eigen::Vector3d& dir : {Eigen::Vector3d(1.0, 0.0, 0.0), Eigen::Vector3d(0.6, -0.8, 0.0),
+                                       Eigen::Vector3d(-0.3, 0.95, 0.0)}) {
+      auto wrench = [&](double s) { return BodyWrench{13.5, s * dir + Eigen::Vector3d(0.0, 0.0, 0.01)}; };
+      double lo = 0.0, hi = 100.0;  // k = 1 at lo, < 1 at hi
+      for (int it = 0; it < 200 && std::nextafter(lo, hi) < hi; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        (m.MixWrenchPrioritised(wrench(mid)).roll_pitch_scale == 1.0 ? lo : hi) = mid;
+      }
+      double s = lo;
+      for (int k = 0; k < 4; ++k) s = std::nextafter(s, 0.0);
+      for (int k = 0; k < 9; ++k, s = std::nextafter(s, 200.0)) {
+        const WrenchMix fast = m.MixWrench(wrench(s));
+        const WrenchMix full = m.MixWrenchPrioritised(wrench(s));
+        INFO("model " << static_cast<int>(model) << " scale " << s);
+        REQUIRE(fast.roll_pitch_scale == full.roll_pitch_scale);
+        REQUIRE(fast.thrust_limited == full.thrust_limited);
+        for (int i = 0; i < boomerang::msgs::kMotorCount; ++i) {
+          REQUIRE_THAT(fast.power[i], WithinAbs(full.power[i], 1e-12));
+        }
+      }
+    }
+  }
+}

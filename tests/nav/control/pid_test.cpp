@@ -158,3 +158,31 @@ TEST_CASE("HoldIntegral freezes the integral until released or reset", "[pid]") 
   pid.Update(1.0, 0.01);
   REQUIRE(pid.i_term() == 1.0);
 }
+
+TEST_CASE("The derivative filter follows a change of dt", "[pid]") {
+  // Its coefficient is cached per dt: a caller that changes dt gets the new one.
+  PidParams p = Gains(0.0, 0.0, 1.0);
+  p.derivative_lpf_hz = 5.0;
+  p.derivative_mode = DerivativeMode::kPerStep;
+  Pid pid(p);
+  const double tau = 1.0 / (2.0 * std::numbers::pi * 5.0);
+  double filtered = 0.0;
+  double x = 0.0;
+  pid.Update(x, 0.01);
+  for (double dt : {0.01, 0.01, 0.002, 0.002, 0.05, 0.01}) {
+    x += 1.0;
+    filtered += dt / (dt + tau) * (1.0 - filtered);
+    REQUIRE(pid.Update(x, dt) == filtered);
+  }
+}
+
+TEST_CASE("The integral limit bounds the accumulator whatever the sign of ki", "[pid]") {
+  for (double ki : {2.0, -2.0}) {
+    PidParams p = Gains(0.0, ki, 0.0);
+    p.integral_limit = 3.0;
+    p.integral_mode = IntegralMode::kPerStep;
+    Pid pid(p);
+    for (int k = 0; k < 10; ++k) pid.Update(1.0, 0.01);
+    REQUIRE(pid.i_term() == ki * 1.5);  // accumulator held at 3 / |ki|
+  }
+}
