@@ -10,7 +10,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(BOOMERANG_WITH_EGL "Build the EGL offscreen renderer" ON)
-option(BOOMERANG_WITH_MPI "Build MPI support for distributed trials" OFF)
+option(BOOMERANG_WITH_MPI "Build MPI support for distributed trials (where OpenMPI is found)" ON)
 option(BOOMERANG_BUILD_TESTS "Build the Catch2 test suite" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
@@ -25,6 +25,17 @@ find_package(CLI11 CONFIG QUIET)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio features2d calib3d)
 find_package(Threads REQUIRED)
+# Distributed trials (`mpirun -np K boomerang trials ...`) where OpenMPI is installed;
+# without it, --shard I/K and trials-merge still split a run across machines.
+if(BOOMERANG_WITH_MPI)
+  find_package(MPI QUIET COMPONENTS CXX)
+  if(NOT MPI_CXX_FOUND)
+    message(STATUS "boomerang: no MPI found (apt-get install libopenmpi-dev): trials run without mpirun support")
+    set(BOOMERANG_WITH_MPI OFF)
+  else()
+    message(STATUS "boomerang: MPI found: mpirun -np K boomerang trials ... is supported")
+  endif()
+endif()
 
 # Bullet's config file gives plain variables; wrap them in one imported target.
 add_library(boomerang_bullet INTERFACE)

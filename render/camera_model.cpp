@@ -35,6 +35,7 @@ CameraModel::CameraModel(const CameraParams& params) : params_(params) {
   Require(std::isfinite(p.cx) && std::isfinite(p.cy), "cx", p.cx, "cx, cy must be finite");
   Require(p.rate_hz > 0.0 && p.rate_hz <= 1000.0, "rate_hz", p.rate_hz, "must be in (0, 1000]");
   Require(p.exposure_gain > 0.0 && p.exposure_gain <= 16.0, "exposure_gain", p.exposure_gain, "must be in (0, 16]");
+  Require(p.contrast > 0.0 && p.contrast <= 4.0, "contrast", p.contrast, "must be in (0, 4]");
   Require(p.noise_sigma >= 0.0 && p.noise_sigma <= 64.0, "noise_sigma", p.noise_sigma, "must be in [0, 64]");
   Require(p.exposure_time_s >= 0.0 && p.exposure_time_s <= 0.1, "exposure_time_s", p.exposure_time_s,
           "must be in [0, 0.1]");

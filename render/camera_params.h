@@ -56,6 +56,10 @@ struct CameraParams {
 
   // Exposure gain applied to the rendered (display-encoded) values. (0, 16].
   double exposure_gain = 1.0;
+  // Contrast about mid-grey, on the display-encoded values v in [0, 1] after the gain
+  // (clipped to [0, 1] first): out = clamp((v - 0.5) * contrast + 0.5, 0, 1), before the
+  // noise and the luma. (0, 4]. 1 = unchanged (the same shader as without it).
+  double contrast = 1.0;
   // Additive Gaussian sensor noise, 1-sigma in grey levels (0-255), per channel. [0, 64].
   double noise_sigma = 0.0;
   // Exposure time, s. [0, 0.1]. 0 = no motion blur. Otherwise the frame is the average of

@@ -40,6 +40,14 @@ vec3 Gauss3(vec2 uv) {
 }
 )";
 
+// Contrast about mid-grey of the display-encoded colour after the gain. The input is
+// clipped first (a saturated value stays saturated), the result clipped before the noise.
+// Only in the CONTRAST variant: a contrast of 1 compiles the shader it had without it.
+const char* kContrast = R"(
+uniform float u_contrast;
+vec3 Contrast(vec3 c) { return clamp((clamp(c, 0.0, 1.0) - 0.5) * u_contrast + 0.5, 0.0, 1.0); }
+)";
+
 // Colour in BGR slots (the textures hold OpenCV's BGR bytes) -> output.
 const char* kOutput = R"(
 vec4 Output(vec3 c) {
@@ -114,6 +122,9 @@ void main() {
 #ifdef ACCUMULATE
   o_color = vec4(c, 1.0);
 #else
+#ifdef CONTRAST
+  c = Contrast(c);
+#endif
 #ifdef NOISE
   c += u_noise_sigma * Gauss3(v_uv);
 #endif
@@ -153,6 +164,7 @@ std::string Defines(const ShaderVariant& v) {
   if (v.border) s += "#define BORDER 1\n";
   if (v.gain || v.accumulate) s += "#define GAIN 1\n";
   if (v.accumulate) s += "#define ACCUMULATE 1\n";
+  if (v.contrast && !v.accumulate) s += "#define CONTRAST 1\n";
   if (v.noise && !v.accumulate) s += "#define NOISE 1\n";
   if (v.mono && !v.accumulate) s += "#define MONO 1\n";
   if (v.zone >= 0) s += "#define GENERATED_ZONE " + std::to_string(v.zone) + "\n";
@@ -191,6 +203,7 @@ std::string GroundFragmentShader(const ShaderVariant& v) {
   std::string s = kHeader;
   s += Defines(v);
   if (v.noise && !v.accumulate) s += kNoise;
+  if (v.contrast && !v.accumulate) s += kContrast;
   s += kOutput;
   switch (v.ground) {
     case GroundKind::kTexture: s += kTextureGround; break;
@@ -201,13 +214,15 @@ std::string GroundFragmentShader(const ShaderVariant& v) {
   return s;
 }
 
-std::string PostFragmentShader(bool noise, bool mono) {
+std::string PostFragmentShader(bool noise, bool mono, bool contrast) {
   std::string s = kHeader;
   ShaderVariant v;
   v.noise = noise;
   v.mono = mono;
+  v.contrast = contrast;
   s += Defines(v);
   if (noise) s += kNoise;
+  if (contrast) s += kContrast;
   s += kOutput;
   s += R"(
 in vec2 v_uv;
@@ -216,6 +231,9 @@ uniform float u_scale;  // gain
 out vec4 o_color;
 void main() {
   vec3 c = textureLod(u_accum, v_uv, 0.0).rgb * u_scale;
+#ifdef CONTRAST
+  c = Contrast(c);
+#endif
 #ifdef NOISE
   c += u_noise_sigma * Gauss3(v_uv);
 #endif

@@ -18,7 +18,8 @@ struct ShaderVariant {
   // The ground texture's border colour is the fill (GL_CLAMP_TO_BORDER): no bounds test.
   bool border = false;
   bool gain = false;        // multiply by u_scale (gain != 1, or 1/n for a sub-frame)
-  bool accumulate = false;  // motion blur: write colour * u_scale, no noise/luma (a post pass applies them)
+  bool accumulate = false;  // motion blur: write colour * u_scale, no contrast/noise/luma (a post pass applies them)
+  bool contrast = false;    // contrast about mid-grey by u_contrast after the gain (contrast != 1)
   bool noise = false;       // add sensor noise
   bool mono = false;        // write luma
   // Generated world only. llvmpipe predicates branches instead of skipping them, so one
@@ -36,8 +37,9 @@ constexpr int kZoneCount = 6;  // 5 land uses and the fill
 
 std::string FullScreenVertexShader(bool pinhole = false);
 std::string GroundFragmentShader(const ShaderVariant& variant);
-// Post pass of a motion-blurred frame: the accumulated sub-frames -> gain, noise, luma.
-std::string PostFragmentShader(bool noise, bool mono);
+// Post pass of a motion-blurred frame: the accumulated sub-frames -> gain, contrast, noise,
+// luma (the order of the single-pass shader).
+std::string PostFragmentShader(bool noise, bool mono, bool contrast = false);
 // The bench's baseline: one textured quad, affine texture coordinates, nothing else.
 std::string BareQuadFragmentShader();
 

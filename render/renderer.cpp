@@ -24,7 +24,7 @@ constexpr GLint kUnitAccum = 3;
 
 int VariantKey(const ShaderVariant& v) {
   return (v.accumulate ? 1 : 0) | (v.noise ? 2 : 0) | (v.mono ? 4 : 0) | (v.pinhole ? 8 : 0) | (v.gain ? 16 : 0) |
-         ((v.zone + 1) << 5) | (v.zone_id ? 256 : 0);
+         ((v.zone + 1) << 5) | (v.zone_id ? 256 : 0) | (v.contrast ? 512 : 0);
 }
 
 }  // namespace
@@ -52,9 +52,10 @@ struct Renderer::Impl {
   void Init();
   void Destroy();
   GlProgram& Program(const ShaderVariant& v);
-  GlProgram& PostProgram(bool noise, bool mono);
+  GlProgram& PostProgram(bool noise, bool mono, bool contrast);
   void SetPose(GlProgram& p, const Eigen::Isometry3d& X_WC);
   void SetNoise(GlProgram& p, const Scene& scene);
+  void SetContrast(GlProgram& p, const Scene& scene);
   // Draws the ground seen from X_WC into the bound target with colour * scale.
   void DrawGround(const ShaderVariant& v, const Eigen::Isometry3d& X_WC, double scale, const Scene& scene);
   void Draw(const Scene& scene, cv::Mat& out);
@@ -146,11 +147,11 @@ GlProgram& Renderer::Impl::Program(const ShaderVariant& v) {
   return programs.emplace(key, std::move(p)).first->second;
 }
 
-GlProgram& Renderer::Impl::PostProgram(bool noise, bool mono) {
-  const int key = (noise ? 2 : 0) | (mono ? 4 : 0);
+GlProgram& Renderer::Impl::PostProgram(bool noise, bool mono, bool contrast) {
+  const int key = (noise ? 2 : 0) | (mono ? 4 : 0) | (contrast ? 8 : 0);
   auto it = post_programs.find(key);
   if (it != post_programs.end()) return it->second;
-  GlProgram p(FullScreenVertexShader(), PostFragmentShader(noise, mono));
+  GlProgram p(FullScreenVertexShader(), PostFragmentShader(noise, mono, contrast));
   p.Use();
   glUniform1i(p.Uniform("u_accum"), kUnitAccum);
   glUniform2f(p.Uniform("u_size"), static_cast<float>(camera.width()), static_cast<float>(camera.height()));
@@ -204,6 +205,10 @@ void Renderer::Impl::SetNoise(GlProgram& p, const Scene& scene) {
   glUniform1f(p.Uniform("u_noise_sigma"), static_cast<float>(scene.noise_sigma / 255.0));
 }
 
+void Renderer::Impl::SetContrast(GlProgram& p, const Scene& scene) {
+  glUniform1f(p.Uniform("u_contrast"), static_cast<float>(scene.contrast));
+}
+
 void Renderer::Impl::DrawGround(const ShaderVariant& v, const Eigen::Isometry3d& X_WC, double scale,
                                 const Scene& scene) {
   if (kind != GroundKind::kGenerated) {
@@ -211,6 +216,7 @@ void Renderer::Impl::DrawGround(const ShaderVariant& v, const Eigen::Isometry3d&
     p.Use();
     SetPose(p, X_WC);
     glUniform1f(p.Uniform("u_scale"), static_cast<float>(scale));
+    if (v.contrast) SetContrast(p, scene);
     if (v.noise) SetNoise(p, scene);
     glDrawArrays(GL_TRIANGLES, 0, 3);
     return;
@@ -223,7 +229,7 @@ void Renderer::Impl::DrawGround(const ShaderVariant& v, const Eigen::Isometry3d&
   glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
   ShaderVariant id = v;
   id.zone_id = true;
-  id.accumulate = id.noise = id.mono = id.gain = false;
+  id.accumulate = id.noise = id.mono = id.gain = id.contrast = false;
   GlProgram& ip = Program(id);
   ip.Use();
   SetPose(ip, X_WC);
@@ -240,6 +246,7 @@ void Renderer::Impl::DrawGround(const ShaderVariant& v, const Eigen::Isometry3d&
     SetPose(p, X_WC);
     glUniform1f(p.Uniform("u_scale"), static_cast<float>(scale));
     glUniform1f(p.Uniform("u_z"), 2.0f * ZoneDepth(zone) - 1.0f);
+    if (v.contrast) SetContrast(p, scene);
     if (v.noise) SetNoise(p, scene);
     glDrawArrays(GL_TRIANGLES, 0, 3);
   }
@@ -250,6 +257,9 @@ void Renderer::Impl::Draw(const Scene& scene, cv::Mat& out) {
   if (scene.X_WC.empty()) throw std::invalid_argument("Renderer::Render: the scene has no camera pose");
   if (!(scene.gain > 0.0) || !(scene.noise_sigma >= 0.0)) {
     throw std::invalid_argument("Renderer::Render: gain must be > 0 and noise_sigma >= 0");
+  }
+  if (!(scene.contrast > 0.0 && std::isfinite(scene.contrast))) {
+    throw std::invalid_argument("Renderer::Render: contrast must be finite and > 0");
   }
   context->MakeCurrent();
   // Created before the textures are bound: creating a texture binds it to the active unit.
@@ -262,6 +272,7 @@ void Renderer::Impl::Draw(const Scene& scene, cv::Mat& out) {
   v.border = border && kind != GroundKind::kGenerated;
   v.noise = scene.noise_sigma > 0.0;
   v.mono = camera.params().mono;
+  v.contrast = scene.contrast != 1.0;
   if (!v.pinhole) {
     glActiveTexture(GL_TEXTURE0 + kUnitRays);
     if (rays == 0) rays = UploadRayTexture(camera.RayTable(true));
@@ -279,10 +290,11 @@ void Renderer::Impl::Draw(const Scene& scene, cv::Mat& out) {
     frame->Bind();
     DrawGround(v, scene.X_WC[0], scene.gain, scene);
   } else {
-    // Motion blur: sum the sub-frames in float, then gain, noise and luma once.
+    // Motion blur: sum the sub-frames in float, then gain, contrast, noise and luma once.
     accum->BindAndClear();
     ShaderVariant sub = v;
     sub.accumulate = true;
+    sub.contrast = false;
     sub.noise = false;
     sub.mono = false;
     glEnable(GL_BLEND);
@@ -292,9 +304,10 @@ void Renderer::Impl::Draw(const Scene& scene, cv::Mat& out) {
       DrawGround(sub, X_WC, 1.0 / static_cast<double>(scene.X_WC.size()), scene);
     }
     glDisable(GL_BLEND);
-    GlProgram& post = PostProgram(v.noise, v.mono);
+    GlProgram& post = PostProgram(v.noise, v.mono, v.contrast);
     post.Use();
     glUniform1f(post.Uniform("u_scale"), static_cast<float>(scene.gain));
+    if (v.contrast) SetContrast(post, scene);
     if (v.noise) SetNoise(post, scene);
     glActiveTexture(GL_TEXTURE0 + kUnitAccum);
     glBindTexture(GL_TEXTURE_2D, accum->texture());

@@ -15,6 +15,7 @@ Scene MakeScene(const CameraModel& camera, const BodyState& body, Rng& noise_rng
   const CameraParams& p = camera.params();
   Scene scene;
   scene.gain = p.exposure_gain;
+  scene.contrast = p.contrast;
   scene.noise_sigma = p.noise_sigma;
   scene.noise_seed = noise_rng.NextU64();
   if (p.exposure_time_s <= 0.0) {

@@ -20,6 +20,8 @@ struct Scene {
   bool distortion = true;
   // Exposure gain on the display-encoded values. > 0.
   double gain = 1.0;
+  // Contrast about mid-grey after the gain: clamp((v - 0.5) * contrast + 0.5, 0, 1). > 0.
+  double contrast = 1.0;
   // Sensor noise, 1-sigma in grey levels, per channel. >= 0.
   double noise_sigma = 0.0;
   // Seed of this frame's noise pattern (a pure function of it and the pixel).
@@ -34,7 +36,7 @@ struct BodyState {
 };
 
 // The scene the camera sees from `body`: the mount (and gimbal), motion blur from the
-// body's motion during exposure_time_s, gain and noise from the camera's params.
+// body's motion during exposure_time_s, gain, contrast and noise from the camera's params.
 // Draws exactly one number from `noise_rng` per frame (even without noise, so the stream
 // does not shift when noise is switched on).
 Scene MakeScene(const CameraModel& camera, const BodyState& body, Rng& noise_rng);

@@ -42,3 +42,8 @@ boomerang_library(boomerang_rig
 include(${CMAKE_CURRENT_SOURCE_DIR}/config/render_config.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/calibration_target.cmake)
 add_subdirectory(detector_bench)
+
+# The Monte Carlo trials: the report links the renderer (the shared orthophoto).
+if(BOOMERANG_WITH_EGL)
+  add_subdirectory(trials)
+endif()

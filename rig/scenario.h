@@ -33,6 +33,13 @@ struct HomeParams {
   double yaw_deg = 0.0;  // heading at take-off, ENU: 0 = facing east, 90 = north, [-360, 360]
 };
 
+// How far the camera model the nav is given is from the camera that renders: the error
+// of a real calibration (Monte Carlo trials vary it).
+struct CameraCalibrationError {
+  double focal_scale = 1.0;  // the nav's fx and fy are the true ones times this, [0.5, 2]
+  Eigen::Vector2d principal_point_px = Eigen::Vector2d::Zero();  // added to the nav's cx, cy, px
+};
+
 // The downward camera and the ground it sees. Off unless the scenario or --video asks.
 struct CameraSetup {
   bool enabled = false;
@@ -42,6 +49,7 @@ struct CameraSetup {
   // link or a lens covered): the nav must bridge it on inertial dead reckoning. s, >= 0.
   double blackout_start_s = 0.0;
   double blackout_duration_s = 0.0;
+  CameraCalibrationError calibration_error;  // only the nav's model; the rendering is exact
 };
 
 struct RecordParams {

@@ -141,6 +141,7 @@ struct Trial::Impl {
     HashTruth(tr);
 
     // 2 sensors due this tick
+    jammer.Observe(tr.p_WB, t);
     if (imu_rate.Due(tick)) imu_topic.Publish(imu.Sample(tr), tick);
     if (mag_rate.Due(tick)) mag_topic.Publish(mag.Sample(tr), tick);
     if (baro_rate.Due(tick)) baro_topic.Publish(baro.Sample(tr), tick);

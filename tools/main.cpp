@@ -21,6 +21,8 @@
 #include "tools/bench_render.h"
 #include "tools/calibrate_command.h"
 #include "tools/render_command.h"
+#include "tools/bench_trials.h"
+#include "tools/trials_command.h"
 #endif
 #include "tools/fly_command.h"
 
@@ -55,9 +57,9 @@ int main(int argc, char** argv) {
   if (argc >= 3 && std::string(argv[1]) == "bench") {
     const std::string which = argv[2];
     const bool known = which == "physics" || which == "render" || which == "nav" || which == "closed-loop" ||
-                       which[0] == '-';
+                       which == "trials" || which[0] == '-';
     if (!known) {
-      std::fprintf(stderr, "error: no benchmark '%s' (have: physics, render, nav, closed-loop)\n", which.c_str());
+      std::fprintf(stderr, "error: no benchmark '%s' (have: physics, render, nav, closed-loop, trials)\n", which.c_str());
       return kBadInput;
     }
   }
@@ -103,6 +105,31 @@ int main(int argc, char** argv) {
   bench_loop_cmd->add_option("--scenario", bench_loop.scenario, "return-home scenario over an orthophoto");
   bench_loop_cmd->add_option("--rates", bench_loop.camera_rates_hz, "camera rates, Hz (default 10 20)");
   bench_loop_cmd->add_option("--seed", bench_loop.seed, "trial seed");
+
+  boomerang::tools::BenchTrialsOptions bench_trials;
+  CLI::App* bench_trials_cmd =
+      bench->add_subcommand("trials", "Monte Carlo trials per hour with 1 and 2 jobs, and the scaling efficiency");
+  bench_trials_cmd->add_option("--scenario", bench_trials.scenario, "scenario with a trials: section");
+  bench_trials_cmd->add_option("-n", bench_trials.trials, "trials per measurement (default 4)");
+  bench_trials_cmd->add_option("--seed", bench_trials.seed, "run seed");
+
+  boomerang::tools::TrialsOptions trials;
+  CLI::App* trials_cmd = app.add_subcommand("trials", "Monte Carlo return-home trials: results.jsonl, summary.json, report.png");
+  trials_cmd->add_option("scenario", trials.scenario, "scenario YAML (its trials: section says what varies)")->required();
+  trials_cmd->add_option("-n", trials.n, "number of trials")->required();
+  trials_cmd->add_option("--jobs", trials.jobs, "trials at a time, in threads (default 1)");
+  trials_cmd->add_option("--seed", trials.seed, "run seed: trial i's seed follows from (seed, i) only (default 1)");
+  trials_cmd->add_option("--out", trials.out_dir, "output folder")->required();
+  trials_cmd->add_flag("--resume", trials.resume, "keep the finished trials in --out and run only the missing ones");
+  trials_cmd->add_option("--shard", trials.shard, "run part I of K (trials i with i % K == I - 1), for job arrays");
+  trials_cmd->add_option("--set", trials.overrides, "override a scenario key for every trial: dotted.key=value");
+  trials_cmd->add_flag("--quiet", trials.quiet, "no progress on stderr");
+
+  std::vector<std::string> merge_dirs;
+  std::string merge_out;
+  CLI::App* merge_cmd = app.add_subcommand("trials-merge", "merge the --out folders of trials shards into one run");
+  merge_cmd->add_option("dirs", merge_dirs, "the shards' output folders")->required();
+  merge_cmd->add_option("--out", merge_out, "merged output folder")->required();
 
   boomerang::tools::RenderCommandOptions render;
   CLI::App* render_cmd = app.add_subcommand("render", "render one camera frame to an image file");
@@ -160,6 +187,12 @@ int main(int argc, char** argv) {
       std::printf("%s\n", boomerang::tools::RunBenchClosedLoop(bench_loop).dump(2).c_str());
       return 0;
     }
+    if (bench_trials_cmd->parsed()) {
+      std::printf("%s\n", boomerang::tools::RunBenchTrials(bench_trials).dump(2).c_str());
+      return 0;
+    }
+    if (trials_cmd->parsed()) return boomerang::tools::RunTrialsCommand(trials, argv[0]);
+    if (merge_cmd->parsed()) return boomerang::tools::RunTrialsMerge(merge_dirs, merge_out);
     if (render_cmd->parsed()) return boomerang::tools::RunRenderCommand(render);
     if (calibrate_cmd->parsed()) return boomerang::tools::RunCalibrate(calibrate);
     if (bench_det_cmd->parsed()) return boomerang::tools::RunBenchDetectors(bench_det);

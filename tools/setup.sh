@@ -13,6 +13,7 @@ PACKAGES=(
   libopencv-dev            # images, features, calibration, plots
   catch2                   # unit tests (v2, CTest discovery)
   libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri  # headless EGL rendering (Mesa llvmpipe)
+  libopenmpi-dev openmpi-bin  # distributed Monte Carlo trials (mpirun); optional at configure time
 )
 
 missing=()

@@ -86,6 +86,7 @@ void BindJammer(ConfigNode& n, physics::JammerParams& p) {
       n.Get("end_time_s", p.end_time_s, Range::AtLeast(p.start_time_s));
     }
   }
+  n.Get("switch_on_distance_m", p.switch_on_distance_m, Range::NonNegative());
   n.Get("jams_gps", p.jams_gps);
   n.Get("jams_rc", p.jams_rc);
   n.Finish();

@@ -31,6 +31,7 @@ void BindCameraParams(ConfigNode& node, render::CameraParams& out) {
   mount.Get("gimbal_level", out.gimbal_level);
   mount.Finish();
   node.Get("exposure_gain", out.exposure_gain, Range::Between(1e-6, 16.0));
+  node.Get("contrast", out.contrast, Range::Between(1e-6, 4.0));
   node.Get("noise_sigma", out.noise_sigma, Range::Between(0.0, 64.0));
   node.Get("exposure_time_s", out.exposure_time_s, Range::Between(0.0, 0.1));
   node.Get("blur_samples", out.blur_samples, Range::Between(2, 64));

@@ -71,6 +71,15 @@ void BindCameraSection(ConfigNode& root, Scenario& s) {
   blackout.Get("start_s", s.camera.blackout_start_s, Range::NonNegative());
   blackout.Get("duration_s", s.camera.blackout_duration_s, Range::NonNegative());
   blackout.Finish();
+  ConfigNode calib = node.Child("calibration_error");
+  calib.Get("focal_scale", s.camera.calibration_error.focal_scale, Range::Between(0.5, 2.0));
+  std::vector<double> pp;
+  calib.Get("principal_point_px", pp, Range::Between(-1000, 1000));
+  if (!pp.empty()) {
+    if (pp.size() != 2) calib.Fail("principal_point_px", "expected [dx, dy]");
+    s.camera.calibration_error.principal_point_px = Eigen::Vector2d(pp[0], pp[1]);
+  }
+  calib.Finish();
   BindCameraParams(node, s.camera.params);  // keys on top of the file; rejects unknown ones
 }
 
@@ -144,6 +153,12 @@ void DeriveNavParams(Scenario& s) {
     const render::CameraModel model(s.camera.params);
     v.camera.image_size = cv::Size(model.width(), model.height());
     v.camera.camera_matrix = model.CameraMatrix();
+    // A calibration is never exact: the nav may be given a slightly wrong model.
+    const CameraCalibrationError& err = s.camera.calibration_error;
+    v.camera.camera_matrix(0, 0) *= err.focal_scale;
+    v.camera.camera_matrix(1, 1) *= err.focal_scale;
+    v.camera.camera_matrix(0, 2) += err.principal_point_px.x();
+    v.camera.camera_matrix(1, 2) += err.principal_point_px.y();
     const render::BrownConrady& k = model.distortion();
     v.camera.distortion = cv::Vec<double, 5>(k.k1, k.k2, k.p1, k.p2, k.k3);
     v.camera_rate_hz = s.camera.params.rate_hz;
@@ -190,7 +205,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   // A misspelt top-level key is reported before any file it names is opened.
   static const char* const kSections[] = {"name", "description", "physics_rate_hz", "duration_s", "seed", "airframe",
                                           "home", "environment", "sensors", "jammer", "spoofer", "control", "estimator",
-                                          "mission", "nav", "camera", "world", "record"};
+                                          "mission", "nav", "camera", "world", "record", "trials"};
   for (auto it = root.yaml().begin(); it != root.yaml().end(); ++it) {
     const std::string key = it->first.Scalar();
     if (std::find(std::begin(kSections), std::end(kSections), key) == std::end(kSections)) {
@@ -225,6 +240,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   BindSensors(sensors, s.sensors);
   ConfigNode jammer = root.Child("jammer");
   BindJammer(jammer, s.jammer);
+  s.jammer.switch_on_origin_W = s.home.position_m;
   ConfigNode spoofer = root.Child("spoofer");
   BindSpoofer(spoofer, s.spoofer);
   BindControl(root, s);
@@ -243,6 +259,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   ConfigNode record = root.Child("record");
   record.Get("rate_hz", s.record.rate_hz, Range::Positive());
   record.Finish();
+  root.Skip("trials");  // Monte Carlo variations: read by rig/trials, not part of one flight
   root.Finish();
 
   DeriveNavParams(s);

@@ -15,6 +15,9 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
 void BindAirframe(ConfigNode& node, physics::AirframeParams& p);
 void BindEnvironment(ConfigNode& node, physics::EnvironmentParams& p);
 void BindSensors(ConfigNode& node, SensorSuiteParams& p);
+// Multiplies every white-noise figure by noise_scale and every bias, offset and drift
+// figure by bias_scale (the `sensors.noise_scale` / `sensors.bias_scale` keys).
+void ScaleSensorNoise(SensorSuiteParams& p, double noise_scale, double bias_scale);
 void BindJammer(ConfigNode& node, physics::JammerParams& p);
 void BindSpoofer(ConfigNode& node, physics::GpsSpooferParams& p);
 void BindPid(ConfigNode& node, nav::PidParams& p);

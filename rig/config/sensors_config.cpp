@@ -48,7 +48,34 @@ void BindSensors(ConfigNode& n, SensorSuiteParams& p) {
   ConfigNode rc = n.Child("rc");
   rc.Get("rate_hz", p.rc.rate_hz, Range::Positive());
   rc.Finish();
+
+  // Whole-suite scales, for Monte Carlo trials: every white-noise figure, and every bias,
+  // offset and drift figure, times a factor (1 = the datasheet values above).
+  double noise_scale = 1.0, bias_scale = 1.0;
+  n.Get("noise_scale", noise_scale, Range::Between(0, 100));
+  n.Get("bias_scale", bias_scale, Range::Between(0, 100));
+  ScaleSensorNoise(p, noise_scale, bias_scale);
   n.Finish();
+}
+
+void ScaleSensorNoise(SensorSuiteParams& p, double noise_scale, double bias_scale) {
+  p.imu.accel_noise_density *= noise_scale;
+  p.imu.gyro_noise_density *= noise_scale;
+  p.magnetometer.noise_sigma_T *= noise_scale;
+  p.barometer.noise_sigma_pa *= noise_scale;
+  p.gps.horizontal_white_sigma_m *= noise_scale;
+  p.gps.vertical_white_sigma_m *= noise_scale;
+  p.gps.velocity_sigma_mps *= noise_scale;
+
+  p.imu.accel_bias_rw_density *= bias_scale;
+  p.imu.accel_bias_initial_sigma *= bias_scale;
+  p.imu.gyro_bias_rw_density *= bias_scale;
+  p.imu.gyro_bias_initial_sigma *= bias_scale;
+  p.magnetometer.hard_iron_bias_T *= bias_scale;
+  p.barometer.bias_rw_density *= bias_scale;
+  p.barometer.offset_pa *= bias_scale;
+  p.gps.horizontal_gm_sigma_m *= bias_scale;
+  p.gps.vertical_gm_sigma_m *= bias_scale;
 }
 
 }  // namespace boomerang::rig

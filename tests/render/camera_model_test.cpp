@@ -1,7 +1,9 @@
 #include "render/camera_model.h"
 
 #include <catch2/catch.hpp>
+#include <limits>
 #include <opencv2/calib3d.hpp>
+#include <stdexcept>
 
 #include "render/input_error.h"
 #include "render/scene.h"
@@ -61,6 +63,28 @@ TEST_CASE("An image size of 0 is an input error", "[render][camera]") {
   p.height = 480;
   p.focal_length_mm = 0.0;
   CHECK_THROWS_AS(CameraModel(p), InputError);
+}
+
+TEST_CASE("A contrast of 0, 5 or NaN (outside 0 < c <= 4) is rejected, naming the field", "[render][camera]") {
+  auto error_of = [](double contrast) -> std::string {
+    CameraParams p;
+    p.contrast = contrast;
+    try {
+      CameraModel{p};
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "";
+  };
+  for (double bad : {0.0, -1.0, 5.0, std::numeric_limits<double>::quiet_NaN()}) {
+    INFO(bad);
+    const std::string e = error_of(bad);
+    CHECK(e.find("CameraParams.contrast") != std::string::npos);
+    CHECK(e.find("(0, 4]") != std::string::npos);
+  }
+  CHECK(error_of(4.0).empty());
+  CHECK(error_of(0.25).empty());
+  CHECK(CameraParams{}.contrast == 1.0);
 }
 
 TEST_CASE("Projection matches cv::projectPoints with distortion", "[render][camera]") {

@@ -29,6 +29,7 @@ TEST_CASE("The shipped camera files bind and give the documented intrinsics", "[
   CHECK(c640.fx() == Approx(529.617).margin(0.001));
   CHECK(p640.distortion.k1 == render::CameraParams{}.distortion.k1);
   CHECK(p640.rate_hz == 20.0);
+  CHECK(p640.contrast == 1.0);
   const render::CameraModel c512(rig::LoadCameraParams(kData + "/cameras/imx219_512x512.yaml"));
   CHECK(c512.width() == 512);
   CHECK(c512.fx() == Approx(564.007).margin(0.001));
@@ -47,6 +48,25 @@ TEST_CASE("Camera YAML errors name the file, line and key", "[render][config]") 
   WriteText(dir.File("f.yaml"), "mount:\n  gimbal_level: maybe\n");
   CHECK(ErrorOf([&] { rig::LoadCameraParams(dir.File("f.yaml")); }) ==
         dir.File("f.yaml") + ":2: key 'mount.gimbal_level': expected true or false");
+}
+
+TEST_CASE("The camera's contrast binds from YAML next to exposure_gain", "[render][config]") {
+  TempDir dir;
+  WriteText(dir.File("a.yaml"), "exposure_gain: 1.25\ncontrast: 1.75\n");
+  const render::CameraParams p = rig::LoadCameraParams(dir.File("a.yaml"));
+  CHECK(p.exposure_gain == 1.25);
+  CHECK(p.contrast == 1.75);
+  WriteText(dir.File("b.yaml"), "exposure_gain: 1.0\ncontrast: high\n");
+  CHECK(ErrorOf([&] { rig::LoadCameraParams(dir.File("b.yaml")); }) ==
+        dir.File("b.yaml") + ":2: key 'contrast': expected a number, got 'high'");
+  WriteText(dir.File("c.yaml"), "contrast: [2, 3]\n");
+  CHECK(ErrorOf([&] { rig::LoadCameraParams(dir.File("c.yaml")); }).find(":1: key 'contrast': expected a number") !=
+        std::string::npos);
+  WriteText(dir.File("d.yaml"), "contrast: 5\n");
+  CHECK(ErrorOf([&] { rig::LoadCameraParams(dir.File("d.yaml")); }).find(":1: key 'contrast': value 5 out of range") !=
+        std::string::npos);
+  WriteText(dir.File("e.yaml"), "contrast: 0\n");
+  CHECK(ErrorOf([&] { rig::LoadCameraParams(dir.File("e.yaml")); }).find("key 'contrast'") != std::string::npos);
 }
 
 TEST_CASE("The shipped world files bind", "[render][config]") {

@@ -2,10 +2,13 @@
 // Renderer constructor throws), they do not skip.
 #include "render/renderer.h"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
+#include <limits>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/features2d.hpp>
 #include <opencv2/imgproc.hpp>
+#include <stdexcept>
 #include <thread>
 
 #include "render/bare_quad.h"
@@ -237,6 +240,184 @@ TEST_CASE("Gain and seeded sensor noise", "[render][renderer][noise]") {
   CHECK(sd[0] == Approx(4.0).epsilon(0.05));
   s.noise_seed = 124;
   CHECK(MaxAbsDiff(n1, r.Render(s)) > 5.0);
+}
+
+namespace {
+cv::Mat Grey(const cv::Mat& bgr) {
+  cv::Mat g;
+  cv::cvtColor(bgr, g, cv::COLOR_BGR2GRAY);
+  return g;
+}
+}  // namespace
+
+TEST_CASE("Contrast stretches the grey about mid-grey after the gain", "[render][renderer][contrast]") {
+  const CameraModel cam{CameraParams{}};
+  Renderer r(cam, SyntheticWorld());
+  Scene s = SceneAt(cam, kGeomPose);
+  // The textured ground is grey 40-90: a gain puts its mean at mid-grey, where contrast
+  // keeps the mean and clips little.
+  s.gain = 127.5 / cv::mean(Grey(r.Render(s)))[0];
+  const cv::Mat c1 = r.Render(s);
+  s.contrast = 2.0;
+  const cv::Mat c2 = r.Render(s);
+  cv::Scalar m1, sd1, m2, sd2;
+  cv::meanStdDev(Grey(c1), m1, sd1);
+  cv::meanStdDev(Grey(c2), m2, sd2);
+  INFO("contrast 1: mean " << m1[0] << " sd " << sd1[0] << "; contrast 2: mean " << m2[0] << " sd " << sd2[0]);
+  CHECK(sd1[0] > 5.0);
+  CHECK(sd2[0] > 1.7 * sd1[0]);
+  CHECK(std::abs(m2[0] - m1[0]) < 3.0);
+  // Per value: out = clamp(2 (in - 127.5) + 127.5, 0, 255), within the rounding of both.
+  cv::Mat a, b;
+  c1.reshape(1).convertTo(a, CV_32F);
+  c2.reshape(1).convertTo(b, CV_32F);
+  int checked = 0;
+  double worst = 0.0;
+  for (int i = 0; i < a.rows; ++i) {
+    for (int j = 0; j < a.cols; ++j) {
+      const float in = a.at<float>(i, j);
+      if (in >= 255.0f) continue;  // saturated by the gain: the true input is unknown
+      worst = std::max(worst, std::abs(b.at<float>(i, j) - std::clamp(2.0 * in - 127.5, 0.0, 255.0)));
+      ++checked;
+    }
+  }
+  CHECK(static_cast<std::size_t>(checked) > a.total() / 2);
+  CHECK(worst <= 1.5);
+  // Contrast below 1 flattens.
+  s.contrast = 0.5;
+  cv::Scalar mh, sdh;
+  cv::meanStdDev(Grey(r.Render(s)), mh, sdh);
+  CHECK(sdh[0] < 0.6 * sd1[0]);
+  CHECK(std::abs(mh[0] - m1[0]) < 3.0);
+}
+
+TEST_CASE("Contrast 1 renders the bytes of a frame without it", "[render][renderer][contrast]") {
+  CameraParams p;
+  p.noise_sigma = 3.0;
+  const CameraModel cam(p);
+  const auto world = SyntheticWorld();
+  BodyState body;
+  body.X_WB = kGeomPose;
+  body.w_WB_B = Eigen::Vector3d(0, 0, 2.0);
+  boomerang::Rng rng_a(5), rng_b(5);
+  Scene plain = MakeScene(cam, body, rng_a);  // contrast left at its default
+  plain.gain = 1.3;
+  Renderer fresh(cam, world);
+  const cv::Mat expected = fresh.Render(plain);
+  // A renderer that drew contrast 2 first, then the same frame with contrast set to 1.
+  Renderer used(cam, world);
+  Scene s = plain;
+  s.contrast = 2.0;
+  CHECK(MaxAbsDiff(expected, used.Render(s)) > 10.0);
+  s.contrast = 1.0;
+  CHECK(MaxAbsDiff(expected, used.Render(s)) == 0.0);
+  // The same through the camera's params, sharp and motion-blurred.
+  p.contrast = 1.0;
+  const CameraModel cam1(p);
+  Scene via_params = MakeScene(cam1, body, rng_b);
+  via_params.gain = 1.3;
+  CHECK(MaxAbsDiff(expected, Renderer(cam1, world).Render(via_params)) == 0.0);
+  p.exposure_time_s = 0.02;
+  p.blur_samples = 6;
+  const CameraModel blur_cam(p);
+  boomerang::Rng rng_c(9);
+  Scene blurred = MakeScene(blur_cam, body, rng_c);
+  REQUIRE(blurred.X_WC.size() == 6);
+  Renderer blur_r(blur_cam, world);
+  const cv::Mat blur_default = blur_r.Render(blurred);
+  blurred.contrast = 2.0;
+  CHECK(MaxAbsDiff(blur_default, blur_r.Render(blurred)) > 10.0);
+  blurred.contrast = 1.0;
+  CHECK(MaxAbsDiff(blur_default, blur_r.Render(blurred)) == 0.0);
+}
+
+TEST_CASE("Gain, contrast and noise apply in the same order sharp and motion-blurred", "[render][renderer][contrast]") {
+  CameraParams p;
+  p.exposure_gain = 2.0;  // flat grey 60 -> 120
+  p.contrast = 2.0;       // -> 112.5
+  p.noise_sigma = 4.0;    // after the contrast: sigma stays 4
+  p.exposure_time_s = 0.02;
+  p.blur_samples = 4;
+  const CameraModel blur_cam(p);
+  p.exposure_time_s = 0.0;
+  const CameraModel sharp_cam(p);
+  BodyState body;
+  body.X_WB = PoseFromXyzRpy(0, 0, 20, 0, 0, 0);  // all of the frame on the flat grey
+  boomerang::Rng rng_a(4), rng_b(4);
+  const Scene sharp = MakeScene(sharp_cam, body, rng_a);
+  const Scene blurred = MakeScene(blur_cam, body, rng_b);
+  REQUIRE(blurred.X_WC.size() == 4);
+  REQUIRE(sharp.noise_seed == blurred.noise_seed);
+  const auto world = FlatWorld();
+  const cv::Mat a = Renderer(sharp_cam, world).Render(sharp);
+  const cv::Mat b = Renderer(blur_cam, world).Render(blurred);
+  for (const cv::Mat& img : {a, b}) {
+    cv::Scalar mean, sd;
+    cv::meanStdDev(img.reshape(1), mean, sd);
+    CHECK(mean[0] == Approx(112.5).margin(0.3));
+    CHECK(sd[0] == Approx(4.0).epsilon(0.05));
+  }
+  CHECK(MaxAbsDiff(a, b) <= 1.0);
+  // Mono: the luma of the contrasted colour frame (luma after contrast, in both passes).
+  p.noise_sigma = 0.0;
+  const CameraModel colour(p);
+  p.mono = true;
+  const CameraModel mono(p);
+  p.exposure_time_s = 0.02;
+  const CameraModel mono_blur(p);
+  const auto textured = SyntheticWorld();
+  Scene s = SceneAt(colour, kGeomPose);
+  s.gain = 2.0;
+  s.contrast = 2.0;
+  const cv::Mat c = Renderer(colour, textured).Render(s);
+  const cv::Mat m = Renderer(mono, textured).Render(s);
+  REQUIRE(m.type() == CV_8UC1);
+  CHECK(MaxAbsDiff(Grey(c), m) <= 1.0);
+  Scene sb = s;
+  sb.X_WC.assign(4, s.X_WC[0]);  // a still body: four equal sub-frames
+  CHECK(MaxAbsDiff(m, Renderer(mono_blur, textured).Render(sb)) <= 1.0);
+}
+
+TEST_CASE("Generated world: contrast applies in the zone passes", "[render][renderer][generated][contrast]") {
+  CameraParams p;
+  p.width = 160;
+  p.height = 120;
+  const CameraModel cam(p);
+  Renderer r(cam, World::Generated(GeneratedWorldParams{}));
+  Scene s = SceneAt(cam, PoseFromXyzRpy(130, -270, 90, 0.02, 0.01, 0.4));
+  const cv::Mat plain = r.Render(s);
+  s.contrast = 1.8;
+  const cv::Mat stretched = r.Render(s);
+  s.contrast = 1.0;
+  CHECK(MaxAbsDiff(plain, r.Render(s)) == 0.0);
+  cv::Scalar m1, sd1, m2, sd2;
+  cv::meanStdDev(Grey(plain), m1, sd1);
+  cv::meanStdDev(Grey(stretched), m2, sd2);
+  INFO("mean " << m1[0] << " -> " << m2[0] << ", sd " << sd1[0] << " -> " << sd2[0]);
+  CHECK(sd2[0] > 1.3 * sd1[0]);
+  // Every value follows the formula (clipped), within the rounding of both: no zone pass missed it.
+  cv::Mat a, b;
+  plain.reshape(1).convertTo(a, CV_32F);
+  stretched.reshape(1).convertTo(b, CV_32F);
+  const cv::Mat expected = (a - 127.5f) * 1.8f + 127.5f;
+  const cv::Mat clipped = cv::max(cv::min(expected, 255.0f), 0.0f);
+  CHECK(cv::norm(clipped, b, cv::NORM_INF) <= 1.5);
+}
+
+TEST_CASE("The renderer rejects a scene's contrast <= 0 or not finite", "[render][renderer][contrast]") {
+  const CameraModel cam{CameraParams{}};
+  Renderer r(cam, FlatWorld());
+  Scene s = SceneAt(cam, PoseFromXyzRpy(0, 0, 20, 0, 0, 0));
+  for (double bad : {0.0, -2.0, std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
+    s.contrast = bad;
+    INFO(bad);
+    try {
+      r.Render(s);
+      FAIL("no error");
+    } catch (const std::invalid_argument& e) {
+      CHECK(std::string(e.what()).find("contrast") != std::string::npos);
+    }
+  }
 }
 
 TEST_CASE("Motion blur averages sub-frames along the body's motion", "[render][renderer][blur]") {

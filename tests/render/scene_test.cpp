@@ -23,6 +23,18 @@ TEST_CASE("A sharp frame has one pose and draws one noise seed", "[render][scene
   CHECK(s.noise_seed == copy.NextU64());
   CHECK(rng.NextU64() == copy.NextU64());  // exactly one draw
   CHECK(s.X_WC[0].isApprox(cam.CameraPose(body.X_WB)));
+  CHECK(s.contrast == 1.0);
+}
+
+TEST_CASE("The scene carries the camera's gain and contrast", "[render][scene]") {
+  CameraParams p;
+  p.exposure_gain = 1.5;
+  p.contrast = 2.5;
+  const CameraModel cam(p);
+  boomerang::Rng rng(2);
+  const Scene s = MakeScene(cam, BodyState{}, rng);
+  CHECK(s.gain == 1.5);
+  CHECK(s.contrast == 2.5);
 }
 
 TEST_CASE("Motion blur spreads sub-poses over the exposure, centred on t_sample", "[render][scene]") {

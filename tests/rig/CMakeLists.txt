@@ -18,3 +18,8 @@ if(BOOMERANG_WITH_EGL)
     LABELS mission)
 endif()
 add_subdirectory(detector_bench)
+
+# The Monte Carlo trials (their report links the renderer).
+if(BOOMERANG_WITH_EGL)
+  add_subdirectory(trials)
+endif()

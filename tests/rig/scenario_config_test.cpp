@@ -92,3 +92,27 @@ TEST_CASE("Scenario errors name the file, the line and the key", "[scenario]") {
     CHECK(ErrorOf(path) == path + ":3: key 'mission.route[0].position_m': a waypoint needs position_m: [x, y, height]");
   }
 }
+
+TEST_CASE("Sensor noise and bias scales multiply every noise and every bias figure", "[scenario]") {
+  const auto base = LoadScenario(kHover);
+  const auto s = LoadScenario(kHover, {"sensors.noise_scale=2", "sensors.bias_scale=0.5"});
+  CHECK(s.sensors.imu.gyro_noise_density == 2 * base.sensors.imu.gyro_noise_density);
+  CHECK(s.sensors.imu.accel_noise_density == 2 * base.sensors.imu.accel_noise_density);
+  CHECK(s.sensors.magnetometer.noise_sigma_T == 2 * base.sensors.magnetometer.noise_sigma_T);
+  CHECK(s.sensors.barometer.noise_sigma_pa == 2 * base.sensors.barometer.noise_sigma_pa);
+  CHECK(s.sensors.gps.horizontal_white_sigma_m == 2 * base.sensors.gps.horizontal_white_sigma_m);
+  CHECK(s.sensors.imu.gyro_bias_rw_density == 0.5 * base.sensors.imu.gyro_bias_rw_density);
+  CHECK(s.sensors.imu.accel_bias_initial_sigma == 0.5 * base.sensors.imu.accel_bias_initial_sigma);
+  CHECK(s.sensors.barometer.bias_rw_density == 0.5 * base.sensors.barometer.bias_rw_density);
+  CHECK(s.sensors.gps.horizontal_gm_sigma_m == 0.5 * base.sensors.gps.horizontal_gm_sigma_m);
+  CHECK_THAT(ErrorOf(kHover, {"sensors.noise_scale=-1"}), Catch::Contains("sensors.noise_scale"));
+}
+
+TEST_CASE("The jammer's switch-on distance is measured from home; the trials section is skipped", "[scenario]") {
+  const auto s = LoadScenario(kHover, {"home.position_m=[12, -3]", "jammer.switch_on_distance_m=40",
+                                       "trials={vary: {wind_speed_mps: {range: [0, 1]}}}"});
+  CHECK(s.jammer.switch_on_distance_m == 40.0);
+  CHECK(s.jammer.switch_on_origin_W == Eigen::Vector2d(12, -3));
+  CHECK_THAT(ErrorOf(kHover, {"camera.calibration_error.principal_point_px=[1]"}),
+             Catch::Contains("camera.calibration_error.principal_point_px"));
+}

@@ -11,3 +11,10 @@ if(BOOMERANG_WITH_EGL)
   add_test(NAME bench_detectors_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench_detectors_test.sh $<TARGET_FILE:boomerang> ${PROJECT_SOURCE_DIR})
   set_tests_properties(bench_detectors_cli PROPERTIES LABELS tools)
 endif()
+
+# `boomerang trials`: jobs, shards, MPI, kill and resume, replay, bad input; and flat memory.
+if(BOOMERANG_WITH_EGL)
+  add_test(NAME trials_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/trials_test.sh $<TARGET_FILE:boomerang> ${PROJECT_SOURCE_DIR})
+  add_test(NAME trials_memory COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/trials_memory_test.sh $<TARGET_FILE:boomerang> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(trials_cli trials_memory PROPERTIES LABELS "tools;trials")
+endif()

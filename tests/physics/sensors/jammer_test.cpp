@@ -77,3 +77,28 @@ TEST_CASE("Jammer rejects out-of-range parameters", "[jammer]") {
   p.start_time_s = -1.0;
   CHECK_THROWS_AS(Jammer(p), std::invalid_argument);
 }
+
+TEST_CASE("Jammer with a switch-on distance stays off until the vehicle is that far out, then stays on",
+          "[jammer]") {
+  JammerParams p = Placed();
+  p.radius_m = 5000.0;
+  p.switch_on_distance_m = 500.0;
+  p.switch_on_origin_W = Eigen::Vector2d(100.0, -50.0);
+  p.start_time_s = 1.0;
+  Jammer j(p);
+  const Eigen::Vector3d near(100.0, 300.0, 50.0);   // 350 m from the origin
+  const Eigen::Vector3d far(100.0, 460.0, 50.0);    // 510 m
+  j.Observe(far, FromSeconds(0.5));                 // before start_time_s: does not latch
+  CHECK(j.switched_on_ns() == -1);
+  j.Observe(near, FromSeconds(2.0));
+  CHECK_FALSE(j.IsJamming(near, FromSeconds(2.0)));
+  j.Observe(far, FromSeconds(3.0));
+  CHECK(j.switched_on_ns() == FromSeconds(3.0));
+  CHECK(j.IsJamming(far, FromSeconds(3.0)));
+  CHECK_FALSE(j.IsJamming(far, FromSeconds(2.9)));  // not before it switched on
+  j.Observe(near, FromSeconds(4.0));                // back near home: still on
+  CHECK(j.IsJamming(near, FromSeconds(4.0)));
+  CHECK(j.switched_on_ns() == FromSeconds(3.0));
+  p.switch_on_distance_m = -1.0;
+  CHECK_THROWS_AS(Jammer(p), std::invalid_argument);
+}
