@@ -7,7 +7,7 @@ namespace boomerang::tools {
 
 struct BenchTrialsOptions {
   std::string scenario = "data/scenarios/trials_autzen.yaml";
-  int trials = 4;  // per measurement; even, so 2 jobs can share them
+  int trials = 6;  // per measurement; even, so 2 jobs can share them
   std::uint64_t seed = 1;
 };
 

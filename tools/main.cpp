@@ -110,7 +110,7 @@ int main(int argc, char** argv) {
   CLI::App* bench_trials_cmd =
       bench->add_subcommand("trials", "Monte Carlo trials per hour with 1 and 2 jobs, and the scaling efficiency");
   bench_trials_cmd->add_option("--scenario", bench_trials.scenario, "scenario with a trials: section");
-  bench_trials_cmd->add_option("-n", bench_trials.trials, "trials per measurement (default 4)");
+  bench_trials_cmd->add_option("-n", bench_trials.trials, "trials per measurement (default 6)");
   bench_trials_cmd->add_option("--seed", bench_trials.seed, "run seed");
 
   boomerang::tools::TrialsOptions trials;

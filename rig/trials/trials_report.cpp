@@ -15,6 +15,7 @@
 
 #include "render/orthophoto.h"
 #include "rig/plot_axes.h"
+#include "rig/trials/quantile.h"
 
 namespace boomerang::rig {
 
@@ -49,14 +50,6 @@ std::string Format(const char* fmt, double v) {
 }
 
 bool Finite(const Eigen::Vector2d& p) { return std::isfinite(p.x()) && std::isfinite(p.y()); }
-
-// Linear interpolation between order statistics (numpy's default); `sorted` non-empty.
-double Percentile(const std::vector<double>& sorted, double q) {
-  const double pos = q * static_cast<double>(sorted.size() - 1);
-  const std::size_t lo = static_cast<std::size_t>(std::floor(pos));
-  const std::size_t hi = std::min(lo + 1, sorted.size() - 1);
-  return sorted[lo] + (pos - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
-}
 
 // The inner plotting rectangle PlotAxes uses for `area`, read back through its public
 // mapping (a probe with unpadded unit bounds), so it follows PlotAxes's margins.
@@ -293,7 +286,7 @@ void DrawLandings(cv::Mat& canvas, const TrialsReportInput& in) {
   // Big enough for the success circle with room around it and for most landings; a far
   // outlier must not shrink the rest to a dot.
   double range = 2.0 * radius;
-  if (!dist.empty()) range = std::max(range, 1.5 * Percentile(dist, 0.95));
+  if (!dist.empty()) range = std::max(range, 1.5 * Quantile(dist, 0.95));
   PlotAxes axes(canvas, area, -range, range, -range, range, true);
   const cv::Rect inner = InnerRect(canvas, area);
   axes.DrawFrame("landing points relative to home (x east, y north)", "x [m]", "y [m]");
@@ -342,8 +335,8 @@ ErrorStats Errors(const TrialsReportInput& in) {
     s.axis_max = 2.0 * radius;
     return s;
   }
-  s.cep50 = Percentile(s.sorted, 0.50);
-  s.r95 = Percentile(s.sorted, 0.95);
+  s.cep50 = Quantile(s.sorted, 0.50);
+  s.r95 = Quantile(s.sorted, 0.95);
   const double clip = std::max(1.5 * s.r95, 2.0 * radius);
   s.axis_max = std::max(std::min(s.sorted.back(), clip), 1e-3) * 1.05;
   return s;

@@ -6,7 +6,9 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <exception>
 #include <fstream>
+#include <mutex>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -161,11 +163,13 @@ TrialsRunStats RunTrialsPart(const TrialsRunOptions& o, std::vector<nlohmann::or
 
   std::set<int> done;
   TrialsRunStats stats;
-  if (fs::exists(results_path) && fs::file_size(results_path) > 0 && !o.resume) {
+  if (fs::exists(results_path) && fs::file_size(results_path) > 0 && !o.resume) {  // never overwrite
     throw ConfigError(results_path, 0, "--resume",
                       "holds trials already: pass --resume to run only the missing ones, or choose another --out");
   }
-  if (o.resume && fs::exists(manifest_path)) {
+  const bool have_results = fs::exists(results_path) && fs::file_size(results_path) > 0;
+  if (o.resume && (have_results || fs::exists(manifest_path))) {
+    // ReadJsonFile refuses a folder with results but no trials.json: nobody knows whose they are.
     CheckSameRun(manifest, ReadJsonFile(manifest_path), manifest_path, true);
     const ResultsRead read = ReadResults(results_path, /*repair=*/true);
     for (const auto& l : read.lines) done.insert(l["trial"].get<int>());
@@ -196,13 +200,23 @@ TrialsRunStats RunTrialsPart(const TrialsRunOptions& o, std::vector<nlohmann::or
     TrialsProgress progress(stats.to_run, o.progress_label, o.progress);
     std::atomic<std::size_t> next{0};
     std::atomic<int> failures{0};
+    // A trial's own failures are in its line; what escapes (a results file that cannot be
+    // written) stops every worker and is rethrown here.
+    std::mutex error_mutex;
+    std::exception_ptr error;
     const auto worker = [&] {
-      for (std::size_t k = next++; k < todo.size(); k = next++) {
-        const nlohmann::ordered_json line = RunTrialRecord(o.run, sampler.Sample(o.run.seed, todo[k]), record);
-        writer.Append(line);
-        const bool failed = !line.value("success", false);
-        failures += failed ? 1 : 0;
-        progress.TrialDone(failed);
+      try {
+        for (std::size_t k = next++; k < todo.size(); k = next++) {
+          const nlohmann::ordered_json line = RunTrialRecord(o.run, sampler.Sample(o.run.seed, todo[k]), record);
+          writer.Append(line);
+          const bool failed = !line.value("success", false);
+          failures += failed ? 1 : 0;
+          progress.TrialDone(failed);
+        }
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(error_mutex);
+        if (!error) error = std::current_exception();
+        next = todo.size();
       }
     };
     std::vector<std::thread> threads;
@@ -210,6 +224,7 @@ TrialsRunStats RunTrialsPart(const TrialsRunOptions& o, std::vector<nlohmann::or
     for (int j = 1; j < jobs; ++j) threads.emplace_back(worker);
     worker();
     for (std::thread& t : threads) t.join();
+    if (error) std::rethrow_exception(error);
     progress.Finish();
     stats.failures = failures;
   }

@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "rig/trials/quantile.h"
 #include "rig/trials/trials_params.h"
 
 namespace boomerang::rig {
@@ -16,10 +17,6 @@ namespace boomerang::rig {
 // Wilson score interval for k successes in n trials at normal quantile z (1.96 for 95 %).
 // n = 0 gives [0, 1].
 std::pair<double, double> WilsonInterval(int k, int n, double z = 1.959963984540054);
-
-// The p-quantile (p in [0, 1]) of ascending `sorted` values, interpolating linearly
-// between order statistics (Hyndman & Fan type 7, NumPy's default). Empty: NaN.
-double Quantile(const std::vector<double>& sorted, double p);
 
 struct TrialsSummaryInfo {
   std::string scenario;

@@ -95,6 +95,8 @@ expect_bad "a reversed range" "trials.vary.wind_speed_mps.range" trials "$S" -n 
 mkdir -p "$W/bad4"; cp "$W/j1/trials.json" "$W/bad4/"
 { head -n 1 "$W/j1/results.jsonl"; echo "{not json"; sed -n 2p "$W/j1/results.jsonl"; } >"$W/bad4/results.jsonl"
 expect_bad "a corrupt line names the file and line" "results.jsonl:2" trials "$S" -n $N --seed 3 --resume --out "$W/bad4"
+mkdir -p "$W/bad6"; cp "$W/j1/results.jsonl" "$W/bad6/"
+expect_bad "results without trials.json are not resumed" "trials.json" trials "$S" -n $N --seed 3 --resume --out "$W/bad6"
 expect_bad "a missing scenario" "nope.yaml" trials "$W/nope.yaml" -n 2 --out "$W/bad5"
 
 if [[ $fails -gt 0 ]]; then echo "$fails failed"; exit 1; fi
