@@ -1,6 +1,8 @@
 #include "tools/trials_command.h"
 
 #include <cstdio>
+#include <cstdlib>
+#include <tuple>
 
 #include "render/egl_context.h"
 #include "rig/config/config_node.h"
@@ -22,9 +24,11 @@ std::pair<int, int> ParseShard(const std::string& text) {
 }  // namespace
 
 int RunTrialsCommand(const TrialsOptions& o, const std::string& program) {
-  // One llvmpipe thread per job: the jobs are the parallelism (set before EGL starts;
-  // LP_NUM_THREADS in the environment wins).
-  if (std::getenv("LP_NUM_THREADS") == nullptr) render::SetSoftwareRasterizerThreads(1);
+  // llvmpipe rasterises on each job's own thread (LP_NUM_THREADS=0): the jobs are the
+  // parallelism. Its worker threads belong to the process, not to a context, so with
+  // LP_NUM_THREADS=1 every job's frames queue for one shared thread (2 jobs: efficiency
+  // 0.74 against 0.96). Set before EGL starts; LP_NUM_THREADS in the environment wins.
+  if (std::getenv("LP_NUM_THREADS") == nullptr) render::SetSoftwareRasterizerThreads(0);
   rig::TrialsRunOptions run;
   run.run.scenario_path = o.scenario;
   run.run.overrides = o.overrides;
