@@ -4,16 +4,7 @@
 set -u
 B=$1
 SRC=$2
-W=$(mktemp -d); trap 'rm -rf "$W"' EXIT
-fails=0
-ok() { echo "ok    $1"; }
-fail() { echo "FAIL  $1"; fails=$((fails+1)); }
-expect_bad() {  # name, expected message fragment, args...
-  local name=$1 fragment=$2; shift 2
-  "$B" "$@" >"$W/out" 2>&1; local rc=$?
-  if [[ $rc == 2 ]] && grep -qF -- "$fragment" "$W/out"; then ok "$name"
-  else fail "$name: exit $rc, output: $(head -c 300 "$W/out")"; fi
-}
+source "$(dirname "$0")/cli_test_lib.sh"
 S=$SRC/data/scenarios/no_gps_from_start.yaml
 # 40 s: the climb to 80 m maps the ground under the take-off point.
 if "$B" fly "$S" --out "$W/a" --set duration_s=40 --quiet --map-out "$W/home.map"; then

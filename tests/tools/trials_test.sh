@@ -6,18 +6,9 @@
 set -u
 B=$1
 SRC=$2
-W=$(mktemp -d); trap 'rm -rf "$W"' EXIT
-fails=0
-ok() { echo "ok    $1"; }
-fail() { echo "FAIL  $1"; fails=$((fails+1)); }
+source "$(dirname "$0")/cli_test_lib.sh"
 same() {  # name, file a, file b
   if cmp -s "$2" "$3"; then ok "$1"; else fail "$1: $2 and $3 differ"; fi
-}
-expect_bad() {  # name, expected message fragment, args...
-  local name=$1 fragment=$2; shift 2
-  "$B" "$@" >"$W/out" 2>&1; local rc=$?
-  if [[ $rc == 2 ]] && grep -qF -- "$fragment" "$W/out"; then ok "$name"
-  else fail "$name: exit $rc, output: $(head -c 400 "$W/out")"; fi
 }
 S=$SRC/tests/data/trials_small.yaml
 N=6
@@ -99,5 +90,4 @@ mkdir -p "$W/bad6"; cp "$W/j1/results.jsonl" "$W/bad6/"
 expect_bad "results without trials.json are not resumed" "trials.json" trials "$S" -n $N --seed 3 --resume --out "$W/bad6"
 expect_bad "a missing scenario" "nope.yaml" trials "$W/nope.yaml" -n 2 --out "$W/bad5"
 
-if [[ $fails -gt 0 ]]; then echo "$fails failed"; exit 1; fi
-echo "all passed"
+finish
