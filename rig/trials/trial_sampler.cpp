@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "rig/config/config_node.h"
 #include "rig/config/render_config.h"
 #include "rig/rng.h"
 
@@ -42,7 +43,17 @@ std::uint64_t TrialSeed(std::uint64_t run_seed, int index) {
   return Mix64(Mix64(run_seed) ^ (0x7472696131ULL + static_cast<std::uint64_t>(index)));
 }
 
-TrialSampler::TrialSampler(TrialsParams params, Scenario base) : params_(std::move(params)), base_(std::move(base)) {}
+TrialSampler::TrialSampler(TrialsParams params, Scenario base) : params_(std::move(params)), base_(std::move(base)) {
+  bool distance = false, bearing = false;
+  for (const TrialVariable& v : params_.vary) {
+    distance = distance || v.name == "jammer_distance_m";
+    bearing = bearing || v.name == "jammer_bearing_deg";
+  }
+  if (bearing && !distance && !(base_.jammer.switch_on_distance_m > 0.0)) {
+    throw ConfigError(base_.path, 0, "trials.vary.jammer_bearing_deg",
+                      "places the jammer's leg: vary jammer_distance_m too, or set jammer.switch_on_distance_m");
+  }
+}
 
 SampledTrial TrialSampler::Sample(std::uint64_t run_seed, int index) const {
   SampledTrial t;

@@ -126,6 +126,14 @@ TEST_CASE("Route rotation turns the scenario's route clockwise about home") {
   CHECK(s.nav.mission.route[0].p_W.y() == Approx(-40.0));
 }
 
+TEST_CASE("A jammer bearing without a distance to meet it at is refused") {
+  CHECK_THROWS_WITH(SamplerFor(kSmall, {"jammer.switch_on_distance_m=0", "trials.vary={jammer_bearing_deg: {range: [0, 10]}}",
+                                        "trials.report_parameter=jammer_bearing_deg"}),
+                    Catch::Contains("trials.vary.jammer_bearing_deg"));
+  CHECK_NOTHROW(SamplerFor(kSmall, {"trials.vary={jammer_bearing_deg: {range: [0, 10]}}",
+                                    "trials.report_parameter=jammer_bearing_deg"}));
+}
+
 TEST_CASE("The trials section is strict") {
   const auto bad = [](const std::string& set, const std::string& key) {
     try {
