@@ -11,6 +11,8 @@
 #include <thread>
 #include <vector>
 
+#include "rig/trials/trials_run.h"
+
 extern char** environ;
 
 namespace boomerang::tools {
@@ -90,12 +92,7 @@ nlohmann::ordered_json RunBenchTrials(const BenchTrialsOptions& o) {
     out["runs"].push_back({{"case", c.name}, {"processes", c.processes.size()}, {"wall_s", wall},
                            {"trials_per_hour", rate.back()}});
   }
-  if (fs::exists(tmp / "p1")) {
-    const int rc = std::system(("\"" + fs::read_symlink("/proc/self/exe").string() + "\" trials-merge " +
-                                (tmp / "p1").string() + " " + (tmp / "p2").string() + " --out " +
-                                (tmp / "pm").string() + " >/dev/null 2>&1").c_str());
-    (void)rc;
-  }
+  rig::MergeTrials({(tmp / "p1").string(), (tmp / "p2").string()}, (tmp / "pm").string());
   out["trials_per_hour_1_job"] = rate[0];
   out["trials_per_hour_2_jobs"] = rate[1];
   out["scaling_efficiency"] = rate[1] / (2.0 * rate[0]);

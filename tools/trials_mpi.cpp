@@ -59,7 +59,7 @@ int RunTrialsMpi(rig::TrialsRunOptions o) {
     o.out_dir = out_dir + "/rank-" + std::to_string(rank);
     o.progress_label = "rank " + std::to_string(rank + 1) + "/" + std::to_string(size);
     std::vector<nlohmann::ordered_json> lines;
-    const rig::TrialsRunStats stats = rig::RunTrialsPart(o, &lines);
+    rig::RunTrialsPart(o, &lines);
     std::string text;
     for (const auto& l : lines) {
       if (l["trial"].get<int>() < o.trials) text += l.dump() + "\n";
@@ -80,7 +80,6 @@ int RunTrialsMpi(rig::TrialsRunOptions o) {
       std::ofstream(out_dir + "/trials.json") << manifest.dump(2) << '\n';
       if (o.progress) std::fprintf(stderr, "rank 0: merged %d ranks into %s/results.jsonl\n", size, out_dir.c_str());
     }
-    (void)stats;
   } catch (const rig::ConfigError& e) {
     std::fprintf(stderr, "error (rank %d): %s\n", rank, e.what());
     MPI_Abort(MPI_COMM_WORLD, 2);
