@@ -37,6 +37,7 @@ void FlightStack::OnImu(const msgs::ImuSample& imu) {
     imu_sum_.specific_force_B += imu.specific_force_B;
     imu_sum_.w_WB_B += imu.w_WB_B;
     imu_sum_.t_sample = imu.t_sample;
+    imu_sum_.accel_clipped = static_cast<std::uint8_t>(imu_sum_.accel_clipped | imu.accel_clipped);
   }
   if (++imu_accumulated_ < imu_per_filter_step_) return;
   const double n = imu_accumulated_;

@@ -230,6 +230,13 @@ struct Trial::Impl {
     result.home_error_m = (tr.p_WB - home_W).head<2>().norm();
     result.home_W = home_W.head<2>();
     result.metrics = metrics.Summary();
+    // What the filter refused or had to reset: a healthy flight shows few.
+    const nav::EskfCounters& fc = stack.estimator().eskf().counters();
+    result.metrics["filter"] = {{"baro_rejected", fc.baro_rejected},
+                                {"baro_resets", fc.baro_resets},
+                                {"gps_position_rejected", fc.gps_position_rejected},
+                                {"gps_resets", fc.gps_resets},
+                                {"accel_clipped_steps", fc.accel_clipped_steps}};
     result.events = stack.mission().events();
     if (options.record_trajectory) result.trajectory = recorder.rows();
     if (camera) {

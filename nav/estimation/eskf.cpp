@@ -209,6 +209,17 @@ void Eskf::Predict(const msgs::ImuSample& imu) {
     P_(kBg + i, kBg + i) += qbg;
   }
   P_(kBaro, kBaro) += Square(params_.baro_bias_random_walk) * dt;
+  if (imu.accel_clipped != 0) {
+    // The specific force along a clipped axis was at least full scale: how much more, the
+    // sample does not say. Its velocity change is that uncertain, along that axis in W.
+    const double q_clip = Square(params_.accel_clip_velocity_sigma_mps);
+    for (int i = 0; i < 3; ++i) {
+      if ((imu.accel_clipped >> i & 1u) == 0) continue;
+      const Vector3d axis_W = R.col(i);
+      P_.block<3, 3>(kV, kV) += q_clip * axis_W * axis_W.transpose();
+    }
+    ++counters_.accel_clipped_steps;
+  }
 
   last_imu_ = imu;
   t_ = imu.t_sample;
@@ -418,9 +429,38 @@ UpdateStatus Eskf::UpdateBaroHeight(double height_m, double sigma_m, msgs::TimeN
   Eigen::Matrix<double, 1, 1> R;
   R(0) = sigma_m * sigma_m;
   const UpdateStatus st = Correct<1>(y, H, R, params_.baro_gate_chi2);
-  if (st == UpdateStatus::kAccepted) ++counters_.baro_accepted;
-  if (st == UpdateStatus::kRejected) ++counters_.baro_rejected;
+  if (st == UpdateStatus::kAccepted) {
+    ++counters_.baro_accepted;
+    baro_rejections_in_a_row_ = 0;
+  }
+  if (st == UpdateStatus::kRejected) {
+    ++counters_.baro_rejected;
+    // Refused over and over, the filter's height has left the barometer's for good (PX4's
+    // height fusion timeout): the barometer is the height reference, so follow it.
+    ++baro_rejections_in_a_row_;
+    if (params_.baro_reset_after_rejections > 0 && baro_rejections_in_a_row_ >= params_.baro_reset_after_rejections) {
+      return ResetHeightToBaro(y(0), sigma_m);
+    }
+  }
   return st;
+}
+
+UpdateStatus Eskf::ResetHeightToBaro(double innovation_m, double sigma_m) {
+  // The innovation was taken against the state at the sample's time: carried forward.
+  const Vector3d dp(0.0, 0.0, innovation_m);
+  p_ += dp;
+  // Forget the height, the vertical velocity and their correlations; the baro bias keeps
+  // its estimate (its drift is slow, the divergence was not).
+  for (int i : {kP + 2, kV + 2}) {
+    P_.row(i).setZero();
+    P_.col(i).setZero();
+  }
+  P_(kP + 2, kP + 2) = sigma_m * sigma_m;
+  P_(kV + 2, kV + 2) = Square(params_.baro_reset_velocity_sigma_mps);
+  history_.Shift(dp, Vector3d::Zero(), Quaterniond::Identity());
+  baro_rejections_in_a_row_ = 0;
+  ++counters_.baro_resets;
+  return UpdateStatus::kReset;
 }
 
 UpdateStatus Eskf::UpdateMag(const msgs::MagSample& mag) {

@@ -23,6 +23,10 @@ struct EskfParams {
   double accel_bias_random_walk = 1.0e-3;    // m/s^3/sqrt(Hz), >= 0: accelerometer bias drift
   double gyro_bias_random_walk = 1.0e-5;     // rad/s^2/sqrt(Hz), >= 0: gyroscope bias drift
   double baro_bias_random_walk = 0.01;       // m/s/sqrt(Hz), >= 0: barometer drift (weather, temperature)
+  // A clipped accelerometer axis (ImuSample::accel_clipped) hides a velocity change of
+  // unknown size: this 1-sigma, m/s, >= 0, is added along that body axis for the step.
+  // A 2 m/s touchdown stops in one physics tick, about 190 g against a 16 g full scale.
+  double accel_clip_velocity_sigma_mps = 2.0;
 
   // --- Initial 1-sigma uncertainties.
   double initial_position_sigma_m = 1.0;          // > 0: horizontal, when no position is given
@@ -61,6 +65,9 @@ struct EskfParams {
   // --- Barometer (height above take-off; the bias state absorbs drift).
   double baro_sigma_m = 0.3;              // > 0: white noise of one baro height sample
   double baro_gate_chi2 = 10.83;          // > 0: 1 dof, 99.9 %
+  int baro_reset_after_rejections = 25;   // >= 0: after this many rejections in a row (0.5 s at
+                                          // 50 Hz), reset the height to the barometer (0 = never)
+  double baro_reset_velocity_sigma_mps = 1.0;  // > 0: vertical-velocity 1-sigma after such a reset
 
   // --- Magnetometer (heading only, see UpdateMag).
   double mag_heading_sigma_rad = 0.05;    // > 0: heading noise incl. local disturbances
@@ -104,6 +111,8 @@ struct EskfCounters {
   std::int64_t gps_resets = 0;
   std::int64_t baro_accepted = 0;
   std::int64_t baro_rejected = 0;
+  std::int64_t baro_resets = 0;
+  std::int64_t accel_clipped_steps = 0;  // filter steps with a clipped accelerometer axis
   std::int64_t mag_accepted = 0;
   std::int64_t mag_rejected = 0;
   std::int64_t position2d_accepted = 0;
@@ -193,6 +202,7 @@ class Eskf {
   void RecordHistory(bool force);
   bool StateAt(msgs::TimeNs t, KinematicState* s);
   UpdateStatus ResetToGps(const msgs::GpsFix& fix, const KinematicState& past, double sigma_h, double sigma_v);
+  UpdateStatus ResetHeightToBaro(double innovation_m, double sigma_m);
 
   EskfParams params_;
   Eigen::Vector3d g_W_;
@@ -212,6 +222,7 @@ class Eskf {
   StateHistory history_;
   msgs::TimeNs history_period_ns_ = 0;
   int gps_rejections_in_a_row_ = 0;
+  int baro_rejections_in_a_row_ = 0;
   EskfCounters counters_;
 };
 

@@ -5,6 +5,11 @@
 
 namespace boomerang::nav {
 
+namespace {
+// How far past the touchdown gap the landing setpoint may sink below the estimate, m.
+constexpr double kTouchdownGapMarginM = 0.5;
+}  // namespace
+
 using msgs::NavState;
 
 Mission::Mission(const MissionParams& params) : params_(params) { events_.reserve(32); }
@@ -98,8 +103,21 @@ const MissionOutput& Mission::Update(const msgs::NavEstimate& est, const LinkSta
 
   // Height setpoint: ramps towards the destination height at the climb/descent speed.
   const double target_z = out_.destination_W.z();
-  const double up = params_.climb_speed_mps * dt_s, down = params_.descent_speed_mps * dt_s;
-  out_.height_setpoint_m = std::clamp(target_z, out_.height_setpoint_m - down, out_.height_setpoint_m + up);
+  const bool final_approach = s == NavState::kDescend && est.p_WB.z() < params_.land_slow_height_m;
+  const double down_speed =
+      final_approach ? std::min(params_.land_speed_mps, params_.descent_speed_mps) : params_.descent_speed_mps;
+  const double up = params_.climb_speed_mps * dt_s, down = down_speed * dt_s;
+  if (s == NavState::kDescend) {
+    // Down until the ground stops the vehicle, whatever the barometer says: past the
+    // destination the setpoint goes on sinking, to at most the touchdown gap (and a
+    // margin) below the estimate, so the height loop gives up thrust on the ground and
+    // the land detector sees it held up. It never climbs back.
+    const double floor_z = std::min(target_z, est.p_WB.z() - params_.touchdown_setpoint_gap_m - kTouchdownGapMarginM);
+    const double next = out_.height_setpoint_m - down;
+    out_.height_setpoint_m = next >= floor_z ? next : std::min(out_.height_setpoint_m, floor_z);
+  } else {
+    out_.height_setpoint_m = std::clamp(target_z, out_.height_setpoint_m - down, out_.height_setpoint_m + up);
+  }
 
   if (s != NavState::kDescend && msgs::ToSeconds(t - start_t_) > params_.max_mission_s) {
     StartDescent(est, t, "mission time limit reached: landing in place");
@@ -149,16 +167,16 @@ const MissionOutput& Mission::Update(const msgs::NavEstimate& est, const LinkSta
       if (msgs::ToSeconds(t - home_reached_t_) >= params_.home_hold_s) StartDescent(est, t, "home reached: landing");
       break;
     case NavState::kDescend: {
+      // On the ground (PX4's land detector): no vertical speed and too little thrust to
+      // fly, so only the ground holds the vehicle up; and either the estimate is at the
+      // ground, or, whatever the barometer says, the setpoint has gone well below it (a
+      // slow height loop lags a descending setpoint by metres in mid-air, which without
+      // the thrust test would look like touchdown).
       const bool slow = std::abs(est.v_WB.z()) < params_.touchdown_speed_mps;
       const bool low = est.p_WB.z() < params_.touchdown_height_m && out_.height_setpoint_m <= 0.0;
-      // Standing on the ground whatever the barometer says: the ramp has reached the
-      // ground, the setpoint is well below, and the motors give too little thrust to fly
-      // (a slow height loop lags a descending setpoint by metres in mid-air, and
-      // without the thrust test that would look like touchdown).
       const bool ramp_done = out_.height_setpoint_m <= out_.destination_W.z();
-      const bool held_up = ramp_done && link.low_thrust &&
-                           out_.height_setpoint_m < est.p_WB.z() - params_.touchdown_setpoint_gap_m;
-      if (slow && (low || held_up)) {
+      const bool held_up = ramp_done && out_.height_setpoint_m < est.p_WB.z() - params_.touchdown_setpoint_gap_m;
+      if (slow && link.low_thrust && (low || held_up)) {
         if (touchdown_since_ < 0) touchdown_since_ = t;
         if (msgs::ToSeconds(t - touchdown_since_) >= params_.touchdown_confirm_s) {
           out_.motors_enabled = false;

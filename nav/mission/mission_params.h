@@ -21,6 +21,11 @@ struct MissionParams {
   double takeoff_height_m = 10.0;          // m above take-off, > 0
   double climb_speed_mps = 2.0;            // height-setpoint ramp on take-off, > 0
   double descent_speed_mps = 1.0;          // height-setpoint ramp when landing, > 0
+  // Below this estimated height the landing ramp slows to land_speed_mps (PX4's
+  // MPC_LAND_ALT2 and MPC_LAND_SPEED): the barometer can be a metre off after a long
+  // flight, and the ground must not come at the full descent speed. m, >= 0 (0 = off).
+  double land_slow_height_m = 5.0;
+  double land_speed_mps = 0.7;             // m/s, > 0; never faster than descent_speed_mps
   double acceptance_radius_m = 1.0;        // waypoint reached within this horizontal distance, > 0
   double acceptance_height_m = 1.0;        // ... and this vertical distance, > 0
   std::vector<Waypoint> route;             // outbound waypoints, in order

@@ -22,6 +22,16 @@ Eigen::Vector3d Clip(const Eigen::Vector3d& v, double range) {
   return v.cwiseMax(-range).cwiseMin(range);
 }
 
+// Bit i: |v_i| reached the full scale (the reading was clipped to it).
+std::uint8_t ClippedAxes(const Eigen::Vector3d& v, double range) {
+  if (range <= 0.0) return 0;
+  std::uint8_t bits = 0;
+  for (int i = 0; i < 3; ++i) {
+    if (std::abs(v[i]) >= range) bits = static_cast<std::uint8_t>(bits | (1u << i));
+  }
+  return bits;
+}
+
 }  // namespace
 
 Imu::Imu(const ImuParams& params, Rng rng) : params_(params), rng_(rng) {
@@ -56,7 +66,9 @@ msgs::ImuSample Imu::Sample(const Truth& truth) {
 
   msgs::ImuSample sample;
   sample.t_sample = truth.t;
-  sample.specific_force_B = Clip(truth.specific_force_B + accel_bias_ + accel_noise, params_.accel_range);
+  const Eigen::Vector3d specific_force = truth.specific_force_B + accel_bias_ + accel_noise;
+  sample.specific_force_B = Clip(specific_force, params_.accel_range);
+  sample.accel_clipped = ClippedAxes(specific_force, params_.accel_range);
   sample.w_WB_B = Clip(truth.w_WB_B + gyro_bias_ + gyro_noise, params_.gyro_range);
   return sample;
 }

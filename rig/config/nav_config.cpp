@@ -124,6 +124,9 @@ void BindEstimator(ConfigNode& n, nav::EstimatorParams& p) {
   n.Get("initial_yaw_sigma_rad", e.initial_yaw_sigma_rad, Range::Positive());
   n.Get("init_gyro_bias_from_rest", e.init_gyro_bias_from_rest);
   n.Get("baro_gate_chi2", e.baro_gate_chi2, Range::Positive());
+  n.Get("baro_reset_after_rejections", e.baro_reset_after_rejections, Range::NonNegative());
+  n.Get("baro_reset_velocity_sigma_mps", e.baro_reset_velocity_sigma_mps, Range::Positive());
+  n.Get("accel_clip_velocity_sigma_mps", e.accel_clip_velocity_sigma_mps, Range::NonNegative());
   n.Get("mag_gate_chi2", e.mag_gate_chi2, Range::Positive());
   n.Get("mag_inclination_tolerance_rad", e.mag_inclination_tolerance_rad, Range::NonNegative());
   n.Get("position2d_gate_chi2", e.position2d_gate_chi2, Range::Positive());
@@ -140,6 +143,8 @@ void BindMission(ConfigNode& n, nav::MissionParams& p) {
   n.Get("takeoff_height_m", p.takeoff_height_m, Range::Positive());
   n.Get("climb_speed_mps", p.climb_speed_mps, Range::Positive());
   n.Get("descent_speed_mps", p.descent_speed_mps, Range::Positive());
+  n.Get("land_slow_height_m", p.land_slow_height_m, Range::NonNegative());
+  n.Get("land_speed_mps", p.land_speed_mps, Range::Positive());
   n.Get("acceptance_radius_m", p.acceptance_radius_m, Range::Positive());
   n.Get("acceptance_height_m", p.acceptance_height_m, Range::Positive());
   if (n.Has("route")) p.route.clear();

@@ -13,6 +13,10 @@ struct ImuSample {
   TimeNs t_sample = 0;
   Eigen::Vector3d specific_force_B = Eigen::Vector3d::Zero();  // m/s^2 (reads +g up at rest)
   Eigen::Vector3d w_WB_B = Eigen::Vector3d::Zero();            // rad/s
+  // Bit i set: accelerometer axis i read at its full-scale limit, so the true specific
+  // force was at least that large (PX4's sensor_combined.accelerometer_clipping). A hard
+  // touchdown clips for a tick: the velocity change it hides is unknown.
+  std::uint8_t accel_clipped = 0;
 };
 
 // /drone/magnetometer: Earth's field in the body frame.

@@ -392,5 +392,85 @@ TEST_CASE("ESKF zero-velocity update stops a velocity drift", "[eskf]") {
   CHECK(f.counters().zero_velocity_updates == 100);
 }
 
+namespace {
+// A 2 m/s descent stopped by the ground in one 1 ms tick, as the filter sees it: the
+// accelerometer clips the ~190 g stop at 16 g, hiding 1.84 m/s of the velocity change.
+// The barometer (50 Hz) reads the true height throughout. Returns the filter
+// after_s seconds after the touchdown.
+Eskf Touchdown(bool flag_clipping, double after_s) {
+  constexpr double kG = 9.80665, kFullScale = 16.0 * kG;
+  const EskfParams p;
+  Eskf f(p);
+  msgs::ImuSample imu;
+  imu.specific_force_B = Eigen::Vector3d(0, 0, kG);
+  REQUIRE(f.Initialize(imu, msgs::MagSample{}, 0));
+  const int end = 1001 + static_cast<int>(std::lround(after_s * 1e3));
+  for (int k = 1; k <= end; ++k) {
+    const double t = k * 1e-3;
+    imu.t_sample = msgs::TimeNs{k} * 1'000'000;
+    imu.accel_clipped = 0;
+    if (k <= 1000) {
+      imu.specific_force_B.z() = kG - 2.0;  // accelerating down to 2 m/s
+    } else if (k == 1001) {
+      imu.specific_force_B.z() = std::min(kG + 2.0 / 1e-3, kFullScale);
+      if (flag_clipping) imu.accel_clipped = 0b100;
+    } else {
+      imu.specific_force_B.z() = kG;  // standing on the ground
+    }
+    f.Predict(imu);
+    const double height = k <= 1000 ? -t * t : -1.0;
+    if (k % 20 == 0) f.UpdateBaroHeight(height, p.baro_sigma_m, imu.t_sample);
+  }
+  return f;
+}
+}  // namespace
+
+TEST_CASE("ESKF widens the velocity along a clipped accelerometer axis so the baro corrects a touchdown at once", "[eskf]") {
+  const Eskf flagged = Touchdown(true, 0.5);
+  CHECK(flagged.counters().accel_clipped_steps == 1);
+  CHECK(flagged.counters().baro_rejected == 0);
+  CHECK(std::abs(flagged.v_W().z()) < 0.2);
+  CHECK(std::abs(flagged.p_W().z() + flagged.baro_bias() + 1.0) < 0.2);
+
+  // Unflagged, the same samples leave a phantom descent that the barometer wears down
+  // only slowly: half a second on, the filter still thinks it sinks at over 1 m/s.
+  const Eskf blind = Touchdown(false, 0.5);
+  CHECK(blind.counters().accel_clipped_steps == 0);
+  CHECK(blind.v_W().z() < -1.0);
+}
+
+TEST_CASE("ESKF resets the height to the barometer after persistent rejections", "[eskf]") {
+  EskfParams p;
+  p.baro_reset_after_rejections = 5;
+  Eskf f(p);
+  msgs::ImuSample imu;
+  imu.specific_force_B = Eigen::Vector3d(0, 0, 9.80665);
+  REQUIRE(f.Initialize(imu, msgs::MagSample{}, 0));
+  // Confident about z = 0 while the barometer reads 6 m: refused until the reset.
+  std::vector<UpdateStatus> statuses;
+  for (int k = 1; k <= 200; ++k) {
+    imu.t_sample = msgs::TimeNs{k} * 1'000'000;
+    f.Predict(imu);
+    if (k % 20 == 0) statuses.push_back(f.UpdateBaroHeight(6.0, p.baro_sigma_m, imu.t_sample));
+  }
+  REQUIRE(statuses.size() == 10);
+  for (int i = 0; i < 4; ++i) CHECK(statuses[static_cast<std::size_t>(i)] == UpdateStatus::kRejected);
+  CHECK(statuses[4] == UpdateStatus::kReset);
+  CHECK(statuses.back() == UpdateStatus::kAccepted);
+  CHECK(f.counters().baro_resets == 1);
+  CHECK(f.p_W().z() + f.baro_bias() == Approx(6.0).margin(0.05));
+
+  p.baro_reset_after_rejections = 0;  // never: refused for good
+  Eskf never(p);
+  imu.t_sample = 0;
+  REQUIRE(never.Initialize(imu, msgs::MagSample{}, 0));
+  for (int k = 1; k <= 200; ++k) {
+    imu.t_sample = msgs::TimeNs{k} * 1'000'000;
+    never.Predict(imu);
+    if (k % 20 == 0) CHECK(never.UpdateBaroHeight(6.0, p.baro_sigma_m, imu.t_sample) == UpdateStatus::kRejected);
+  }
+  CHECK(never.counters().baro_resets == 0);
+}
+
 }  // namespace
 }  // namespace boomerang::nav::test

@@ -1,6 +1,8 @@
 #include "nav/mission/mission.h"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
+#include <utility>
 
 using namespace boomerang;
 using msgs::NavState;
@@ -9,9 +11,11 @@ namespace {
 constexpr double kDt = 0.02;
 constexpr msgs::TimeNs kDtNs = 20'000'000;
 
-// Moves a perfect "vehicle" to wherever the mission points, at a fixed speed.
+// Moves a perfect "vehicle" to wherever the mission points, at a fixed speed. Its
+// height estimate reads height_bias_m high, so the ground is at that estimated height.
 struct FakeVehicle {
   msgs::NavEstimate est;
+  double height_bias_m = 0.0;
   void Follow(const nav::MissionOutput& out, double speed) {
     Eigen::Vector3d target(out.destination_W.x(), out.destination_W.y(), out.height_setpoint_m);
     Eigen::Vector3d d = target - est.p_WB;
@@ -19,9 +23,12 @@ struct FakeVehicle {
     if (d.norm() > step) d *= step / d.norm();
     const Eigen::Vector3d before = est.p_WB;
     est.p_WB += d;
-    est.p_WB.z() = std::max(est.p_WB.z(), 0.0);  // the ground
+    est.p_WB.z() = std::max(est.p_WB.z(), height_bias_m);  // the ground
     est.v_WB = (est.p_WB - before) / kDt;
   }
+  // Standing on the ground with the setpoint below, the height loop gives up thrust.
+  bool on_ground() const { return est.p_WB.z() <= height_bias_m; }
+  nav::LinkState Links(bool gps = true, bool rc = true) const { return {gps, rc, on_ground(), false}; }
 };
 }  // namespace
 
@@ -37,7 +44,7 @@ TEST_CASE("Mission flies take-off, route, return and landing in order", "[missio
   msgs::TimeNs t = 0;
   for (int i = 0; i < 20000 && m.state() != NavState::kLanded; ++i) {
     t += kDtNs;
-    v.Follow(m.Update(v.est, {true, true}, t, kDt), 5.0);
+    v.Follow(m.Update(v.est, v.Links(), t, kDt), 5.0);
   }
   REQUIRE(m.state() == NavState::kLanded);
   CHECK_FALSE(m.output().motors_enabled);
@@ -59,6 +66,86 @@ TEST_CASE("Height setpoint ramps at the climb speed", "[mission]") {
   CHECK(m.output().height_setpoint_m == Approx(2.0));
   m.Update(est, {true, true}, 2 * kDtNs, 10.0);
   CHECK(m.output().height_setpoint_m == Approx(10.0));
+}
+
+namespace {
+// Flies a mission with no route (take off, land) and returns the fastest descent of the
+// height setpoint, m/s, above 10 m and below 4 m.
+std::pair<double, double> DescentRates(const nav::MissionParams& p) {
+  nav::Mission m(p);
+  m.Start(0);
+  FakeVehicle v;  // follows the setpoint closely, so its height is the ramp's
+  msgs::TimeNs t = 0;
+  double high = 0.0, low = 0.0;
+  for (int i = 0; i < 20000 && m.state() != NavState::kLanded; ++i) {
+    t += kDtNs;
+    const double before = m.output().height_setpoint_m;
+    const nav::MissionOutput& out = m.Update(v.est, v.Links(), t, kDt);
+    if (out.state == NavState::kDescend) {
+      const double rate = (before - out.height_setpoint_m) / kDt;
+      if (v.est.p_WB.z() > 10.0) high = std::max(high, rate);
+      if (v.est.p_WB.z() < 4.0 && out.height_setpoint_m > 0.0) low = std::max(low, rate);
+    }
+    v.Follow(out, 10.0);
+  }
+  REQUIRE(m.state() == NavState::kLanded);
+  return {high, low};
+}
+}  // namespace
+
+TEST_CASE("The landing ramp slows to land_speed_mps below land_slow_height_m", "[mission]") {
+  nav::MissionParams p;
+  p.takeoff_height_m = 20;
+  p.descent_speed_mps = 2;
+  p.land_slow_height_m = 5;
+  p.land_speed_mps = 0.5;
+  const auto [high, low] = DescentRates(p);
+  CHECK(high == Approx(2.0));
+  CHECK(low == Approx(0.5));
+
+  p.land_slow_height_m = 0;  // off: the full descent speed to the ground
+  CHECK(DescentRates(p).second == Approx(2.0));
+
+  p.land_slow_height_m = 5;  // a land speed above the descent speed never speeds it up
+  p.land_speed_mps = 5.0;
+  CHECK(DescentRates(p).second == Approx(2.0));
+}
+
+TEST_CASE("Touchdown needs low thrust, and a barometer that reads high on the ground still lands", "[mission]") {
+  nav::MissionParams p;
+  p.takeoff_height_m = 10;
+  p.home_hold_s = 0;
+  // Height estimate 0.8 m high: on the ground it never gets below touchdown_height_m,
+  // so only the setpoint sinking below it (the ground holding the vehicle up) tells.
+  for (double bias : {0.0, 0.8}) {
+    nav::Mission m(p);
+    m.Start(0);
+    FakeVehicle v;
+    v.height_bias_m = bias;
+    msgs::TimeNs t = 0, ground_t = -1;
+    for (int i = 0; i < 20000 && m.state() != NavState::kLanded; ++i) {
+      t += kDtNs;
+      v.Follow(m.Update(v.est, v.Links(), t, kDt), 10.0);
+      if (m.state() == NavState::kDescend && v.on_ground() && ground_t < 0) ground_t = t;
+    }
+    INFO("height bias " << bias);
+    REQUIRE(m.state() == NavState::kLanded);
+    REQUIRE(ground_t > 0);
+    // The detector's 0.5 s, and the setpoint's 1 m sink below the estimate at 0.7 m/s.
+    CHECK(msgs::ToSeconds(t - ground_t) < 3.0);
+  }
+
+  // In the air at the ground estimate but with thrust to fly: not landed.
+  nav::Mission m(p);
+  m.Start(0);
+  FakeVehicle v;
+  msgs::TimeNs t = 0;
+  for (int i = 0; i < 5000; ++i) {
+    t += kDtNs;
+    v.Follow(m.Update(v.est, {true, true, false, false}, t, kDt), 10.0);
+  }
+  CHECK(m.state() == NavState::kDescend);
+  CHECK(m.output().motors_enabled);
 }
 
 TEST_CASE("Jamming is confirmed only after both links are lost for jam_confirm_s", "[mission]") {
@@ -119,7 +206,7 @@ std::vector<Eigen::Vector2d> FlyJammed(nav::Mission& m, double jam_x, bool spoof
   for (int i = 0; i < 40000 && m.state() != NavState::kLanded; ++i) {
     t += kDtNs;
     const bool past = v.est.p_WB.x() > jam_x || v.est.p_WB.y() > 60.0;
-    nav::LinkState link{!past || spoofed_instead, !past || spoofed_instead, false, past && spoofed_instead};
+    nav::LinkState link{!past || spoofed_instead, !past || spoofed_instead, v.on_ground(), past && spoofed_instead};
     v.Follow(m.Update(v.est, link, t, kDt), 5.0);
     track.push_back(v.est.p_WB.head<2>());
   }
@@ -177,7 +264,7 @@ TEST_CASE("Home is held for home_hold_s before the descent", "[mission]") {
   msgs::TimeNs t = 0, return_t = -1, descend_t = -1;
   for (int i = 0; i < 20000 && m.state() != NavState::kLanded; ++i) {
     t += kDtNs;
-    v.Follow(m.Update(v.est, {true, true}, t, kDt), 5.0);
+    v.Follow(m.Update(v.est, v.Links(), t, kDt), 5.0);
     if (return_t < 0 && m.state() == NavState::kReturn) return_t = t;
     if (descend_t < 0 && m.state() == NavState::kDescend) descend_t = t;
   }

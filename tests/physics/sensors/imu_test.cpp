@@ -158,6 +158,7 @@ TEST_CASE("IMU clips to its full-scale range and 0 disables clipping", "[imu]") 
   CHECK(s.w_WB_B.x() == Approx(2000.0 * kDegToRad));
   CHECK(s.w_WB_B.y() == Approx(-2000.0 * kDegToRad));
   CHECK(s.w_WB_B.z() == Approx(1.0));
+  CHECK(s.accel_clipped == 0b011);  // x and y read full scale, z did not
 
   params.accel_range = 0.0;
   params.gyro_range = 0.0;
@@ -165,6 +166,11 @@ TEST_CASE("IMU clips to its full-scale range and 0 disables clipping", "[imu]") 
   const auto u = unclipped.Sample(truth);
   CHECK(u.specific_force_B.x() == Approx(300.0));
   CHECK(u.w_WB_B.y() == Approx(-50.0));
+  CHECK(u.accel_clipped == 0);
+
+  truth.specific_force_B = Eigen::Vector3d(0.0, 0.0, 9.8);
+  Imu level(NoBias(), Rng::Stream(3, "imu"));
+  CHECK(level.Sample(truth).accel_clipped == 0);
 }
 
 TEST_CASE("IMU determinism: the same seed gives identical samples and another seed different ones", "[imu][determinism]") {
