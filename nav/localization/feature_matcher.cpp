@@ -41,7 +41,7 @@ void CheckMatchParams(const MatchParams& p) {
   if (!(p.ratio > 0.0 && p.ratio <= 1.0)) throw std::invalid_argument("matcher: ratio must be in (0, 1]");
 }
 
-void MatchToMap(const std::vector<GroundFeature>& frame, const GridMap& map, const MatchParams& params,
+BOOMERANG_POPCNT_CLONES void MatchToMap(const std::vector<GroundFeature>& frame, const GridMap& map, const MatchParams& params,
                 std::uint32_t max_first_frame, std::vector<FeatureMatch>& out) {
   out.clear();
   const double r = params.gate_radius_m, r2 = r * r;
@@ -65,7 +65,7 @@ void MatchToMap(const std::vector<GroundFeature>& frame, const GridMap& map, con
   }
 }
 
-void MatchToFeatures(const std::vector<GroundFeature>& frame, const std::vector<GroundFeature>& reference,
+BOOMERANG_POPCNT_CLONES void MatchToFeatures(const std::vector<GroundFeature>& frame, const std::vector<GroundFeature>& reference,
                      const MatchParams& params, std::vector<FeatureMatch>& out) {
   out.clear();
   const double r2 = params.gate_radius_m * params.gate_radius_m;

@@ -5,6 +5,16 @@
 #include <cstdint>
 #include <cstring>
 
+// The matchers loop over many descriptor pairs. x86-64's baseline has no POPCNT, so
+// std::popcount becomes a libgcc call per word; the loops are compiled twice instead,
+// with and without POPCNT, and the loader picks the one the CPU runs (an ifunc). The
+// counts are integers: both clones give the same bits.
+#if defined(__x86_64__) && defined(__GNUC__) && defined(__ELF__)
+#define BOOMERANG_POPCNT_CLONES __attribute__((target_clones("popcnt", "default")))
+#else
+#define BOOMERANG_POPCNT_CLONES
+#endif
+
 namespace boomerang::nav {
 
 inline int HammingDistance(const std::array<std::uint8_t, 32>& a, const std::array<std::uint8_t, 32>& b) {

@@ -2,6 +2,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "nav/localization/hamming.h"
 #include "tests/nav/localization/synthetic_features.h"
 
 using namespace boomerang::nav;
@@ -54,4 +55,27 @@ TEST_CASE("Matcher params out of range are refused", "[nav][localization]") {
   CHECK_THROWS_AS(CheckMatchParams(MatchParams{.gate_radius_m = 0.0}), std::invalid_argument);
   CHECK_THROWS_AS(CheckMatchParams(MatchParams{.max_hamming = 300}), std::invalid_argument);
   CHECK_THROWS_AS(CheckMatchParams(MatchParams{.ratio = 1.5}), std::invalid_argument);
+}
+
+TEST_CASE("HammingDistance counts the differing bits of two descriptors", "[nav][localization]") {
+  std::array<std::uint8_t, 32> a{}, b{};
+  CHECK(HammingDistance(a, b) == 0);
+  b.fill(0xff);
+  CHECK(HammingDistance(a, b) == 256);
+  b.fill(0);
+  b[0] = 0x01;   // word 0, lowest bit
+  b[7] = 0x80;   // word 0, highest bit
+  b[13] = 0x3c;  // word 1, four bits
+  b[31] = 0xf0;  // word 3, four bits
+  CHECK(HammingDistance(a, b) == 10);
+  CHECK(HammingDistance(b, a) == 10);
+  // The matcher (compiled with and without POPCNT) reports the same count it matched on.
+  GroundFeature f;
+  f.descriptor = b;
+  GroundFeature g;
+  g.descriptor = a;
+  std::vector<FeatureMatch> matches;
+  MatchToFeatures({f}, {g}, MatchParams{.gate_radius_m = 1.0, .max_hamming = 256}, matches);
+  REQUIRE(matches.size() == 1);
+  CHECK(matches[0].hamming == 10);
 }
