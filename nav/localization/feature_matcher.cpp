@@ -41,8 +41,9 @@ void CheckMatchParams(const MatchParams& p) {
   if (!(p.ratio > 0.0 && p.ratio <= 1.0)) throw std::invalid_argument("matcher: ratio must be in (0, 1]");
 }
 
-BOOMERANG_POPCNT_CLONES void MatchToMap(const std::vector<GroundFeature>& frame, const GridMap& map, const MatchParams& params,
-                std::uint32_t max_first_frame, std::vector<FeatureMatch>& out) {
+BOOMERANG_POPCNT_CLONES void MatchToMap(const std::vector<GroundFeature>& frame, const GridMap& map,
+                                        const MatchParams& params, std::uint32_t max_first_frame,
+                                        std::vector<FeatureMatch>& out) {
   out.clear();
   const double r = params.gate_radius_m, r2 = r * r;
   const auto& cells = map.cells();
@@ -65,8 +66,9 @@ BOOMERANG_POPCNT_CLONES void MatchToMap(const std::vector<GroundFeature>& frame,
   }
 }
 
-BOOMERANG_POPCNT_CLONES void MatchToFeatures(const std::vector<GroundFeature>& frame, const std::vector<GroundFeature>& reference,
-                     const MatchParams& params, std::vector<FeatureMatch>& out) {
+BOOMERANG_POPCNT_CLONES void MatchToFeatures(const std::vector<GroundFeature>& frame,
+                                             const std::vector<GroundFeature>& reference, const MatchParams& params,
+                                             std::vector<FeatureMatch>& out) {
   out.clear();
   const double r2 = params.gate_radius_m * params.gate_radius_m;
   for (std::size_t q = 0; q < frame.size(); ++q) {
