@@ -22,9 +22,12 @@ struct MissionParams {
   double climb_speed_mps = 2.0;            // height-setpoint ramp on take-off, > 0
   double descent_speed_mps = 1.0;          // height-setpoint ramp when landing, > 0
   // Below this estimated height the landing ramp slows to land_speed_mps (PX4's
-  // MPC_LAND_ALT2 and MPC_LAND_SPEED): the barometer can be a metre off after a long
-  // flight, and the ground must not come at the full descent speed. m, >= 0 (0 = off).
-  double land_slow_height_m = 5.0;
+  // MPC_LAND_ALT2 and MPC_LAND_SPEED), so the ground never comes at the full descent
+  // speed. m, >= 0; 0 = off, the default: without GPS the last metres are flown on
+  // inertial dead reckoning, and 5 m at 0.7 m/s moved the landing 0.25 m further from
+  // home at the median of 52 Monte Carlo trials (two beyond 5 m). The touchdown is safe
+  // without it (clip-aware filter, land detector on thrust).
+  double land_slow_height_m = 0.0;
   double land_speed_mps = 0.7;             // m/s, > 0; never faster than descent_speed_mps
   double acceptance_radius_m = 1.0;        // waypoint reached within this horizontal distance, > 0
   double acceptance_height_m = 1.0;        // ... and this vertical distance, > 0
