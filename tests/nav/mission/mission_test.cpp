@@ -131,7 +131,7 @@ TEST_CASE("Touchdown needs low thrust, and a barometer that reads high on the gr
     INFO("height bias " << bias);
     REQUIRE(m.state() == NavState::kLanded);
     REQUIRE(ground_t > 0);
-    // The detector's 0.5 s, and the setpoint's 1 m sink below the estimate at 0.7 m/s.
+    // The detector's 0.5 s, and the setpoint's 1 m sink below the estimate at 1 m/s.
     CHECK(msgs::ToSeconds(t - ground_t) < 3.0);
   }
 
