@@ -67,6 +67,22 @@ void VisualNavigation::OnFrame(const msgs::Image& frame, Estimator& estimator, b
   had_gps_ = had_gps_ || gps_good;
 
   const msgs::NavEstimate pred = At(estimator.Estimate(), t);
+  // What this frame is for, known before any pixel is looked at. With the GPS good, a
+  // frame that neither maps nor checks the GPS is used by nothing: the front end (most of
+  // the nav's cost) skips it.
+  const bool disputed = gps_good && estimator.eskf().gps_rejections_in_a_row() > 0;
+  const bool check =
+      gps_good && (disputed || frame_index_ % static_cast<std::uint32_t>(params_.check_every_n_frames) == 0);
+  const bool mapping = gps_good || !had_gps_;
+  const bool map_frame = mapping && frame_index_ % static_cast<std::uint32_t>(params_.map_every_n_frames) == 0 &&
+                         pred.p_WB.z() >= params_.min_map_height_m;
+  const bool odometry = params_.use_odometry && !gps_good;
+  if (gps_good && !check && !map_frame) {
+    odometry_.Reset();
+    outcome_.reason = "unused: GPS good, neither a map nor a check frame";
+    return;
+  }
+
   frontend_.Prepare(frame);
   frontend_.Detect();
   if (!frontend_.Project(pred.q_WB, pred.p_WB, pred.p_WB.z(), features_)) {
@@ -78,20 +94,13 @@ void VisualNavigation::OnFrame(const msgs::Image& frame, Estimator& estimator, b
   outcome_.features = static_cast<int>(features_.size());
   if (!gps_good) ++stats_.frames_without_gps;
 
-  const bool disputed = gps_good && estimator.eskf().gps_rejections_in_a_row() > 0;
-  const bool check =
-      gps_good && (disputed || frame_index_ % static_cast<std::uint32_t>(params_.check_every_n_frames) == 0);
   if ((!gps_good || check) && !map_.cells().empty()) Localise(estimator, pred, gps_good, t);
-  if (params_.use_odometry && !gps_good) {
+  if (odometry) {
     Odometry(estimator, pred, t);
   } else {
     odometry_.Reset();
   }
-  const bool mapping = gps_good || !had_gps_;
-  if (mapping && frame_index_ % static_cast<std::uint32_t>(params_.map_every_n_frames) == 0 &&
-      pred.p_WB.z() >= params_.min_map_height_m) {
-    Map(At(estimator.Estimate(), t));
-  }
+  if (map_frame) Map(At(estimator.Estimate(), t));
 }
 
 void VisualNavigation::Localise(Estimator& estimator, const msgs::NavEstimate& pred, bool gps_good,

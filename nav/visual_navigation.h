@@ -3,9 +3,10 @@
 // localises on that map (plus frame-to-frame odometry) once the GPS is gone or caught
 // lying. It feeds the estimator fixes; it never sees truth.
 //
-//   frame -> grey/CLAHE/undistort -> features -> ground projection (pose estimate)
+//   frame -> grey/CLAHE -> features -> undistorted -> ground projection (pose estimate)
 //     GPS good:  insert into the grid map every map_every_n_frames
-//                (and every check_every_n_frames: a map fix, to catch spoofing)
+//                (and every check_every_n_frames: a map fix, to catch spoofing);
+//                other frames are not processed at all
 //     GPS gone:  map fix -> Eskf::UpdatePosition2d + UpdateYaw
 //                keyframe odometry -> Eskf::UpdateVelocity2d
 //     never any GPS: the map grows from the odometry-driven estimate; the first frame
@@ -56,7 +57,7 @@ struct VisualNavigationParams {
 
 struct VisualNavigationStats {
   std::int64_t frames = 0;               // frames received
-  std::int64_t frames_flying = 0;        // ... above the front end's least height
+  std::int64_t frames_flying = 0;        // ... processed, above the front end's least height
   std::int64_t frames_without_gps = 0;   // ... of those, with no (trusted) GPS
   std::int64_t fixes_without_gps = 0;    // ... of those, with a map fix the filter took
   std::int64_t map_fixes = 0;            // accepted map fixes (with or without GPS)

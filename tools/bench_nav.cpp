@@ -95,7 +95,7 @@ nlohmann::json RunBenchNav(const BenchNavOptions& o) {
   msgs::ImuSample rest;
   rest.specific_force_B = Eigen::Vector3d(0, 0, 9.80665);
   msgs::MagSample mag;
-  std::vector<double> t_undistort, t_detect, t_project, t_match, t_ransac, t_filter, t_total;
+  std::vector<double> t_prepare, t_undistort, t_detect, t_project, t_match, t_ransac, t_filter, t_total;
   std::vector<nav::FeatureMatch> matches;
   int accepted = 0, attempts = 0;
   double error_sum = 0.0;
@@ -110,7 +110,9 @@ nlohmann::json RunBenchNav(const BenchNavOptions& o) {
       const auto a = Clock::now();
       frontend.Prepare(im);
       const auto b = Clock::now();
-      frontend.Detect();
+      frontend.DetectKeypoints();
+      const auto b2 = Clock::now();
+      frontend.UndistortKeypoints();
       const auto c = Clock::now();
       frontend.Project(q_pred, p_pred, p_pred.z(), features);
       const auto d = Clock::now();
@@ -125,8 +127,9 @@ nlohmann::json RunBenchNav(const BenchNavOptions& o) {
         eskf.UpdateYaw(YawOf(q_pred) + al.angle_rad, 0.01, 0);
       }
       const auto g = Clock::now();
-      t_undistort.push_back(Ms(a, b));
-      t_detect.push_back(Ms(b, c));
+      t_prepare.push_back(Ms(a, b));
+      t_detect.push_back(Ms(b, b2));
+      t_undistort.push_back(Ms(b2, c));
       t_project.push_back(Ms(c, d));
       t_match.push_back(Ms(d, e));
       t_ransac.push_back(Ms(e, f));
@@ -153,10 +156,13 @@ nlohmann::json RunBenchNav(const BenchNavOptions& o) {
   j["fast_threshold_last"] = frontend.detector().fast_threshold();
   j["keypoints_last"] = frontend.features().keypoints.size();
   j["map_points"] = map.Stats().points;
-  j["stages"] = {{"undistort", stage(t_undistort)}, {"detect", stage(t_detect)},   {"project", stage(t_project)},
+  j["undistort_mode"] = vp.frontend.undistort_mode == nav::UndistortMode::kKeypoints ? "keypoints" : "frame";
+  j["stages"] = {{"prepare", stage(t_prepare)}, {"undistort", stage(t_undistort)}, {"detect", stage(t_detect)},   {"project", stage(t_project)},
                  {"match", stage(t_match)},         {"ransac", stage(t_ransac)},   {"filter", stage(t_filter)},
                  {"total", stage(t_total)}};
-  j["note"] = "undistort = grey + CLAHE + remap; detect = ORB keypoints, thinning, descriptors; filter = ESKF position and yaw update";
+  j["note"] =
+      "prepare = grey + CLAHE (+ the frame's remap when undistort_mode is frame); detect = ORB keypoints, thinning, "
+      "descriptors; undistort = the kept keypoints' positions and rays; filter = ESKF position and yaw update";
   j["fixes_accepted"] = accepted;
   j["fix_attempts"] = attempts;
   j["fix_error_mean_m"] = accepted ? error_sum / accepted : 0.0;

@@ -146,7 +146,7 @@ std::vector<cv::KeyPoint> FeatureDetector::Select(std::vector<cv::KeyPoint> cand
   return kept;
 }
 
-Features FeatureDetector::Detect(const cv::Mat& image) {
+Features FeatureDetector::Detect(const cv::Mat& image, const cv::Mat& mask) {
   if (image.type() == CV_8UC3) {
     cv::cvtColor(image, grey_, cv::COLOR_BGR2GRAY);
   } else if (image.type() == CV_8UC1) {
@@ -155,7 +155,12 @@ Features FeatureDetector::Detect(const cv::Mat& image) {
     throw std::invalid_argument("FeatureDetector: image must be CV_8UC1 or CV_8UC3");
   }
   std::vector<cv::KeyPoint> candidates;
-  detector_->detect(grey_, candidates);
+  if (!mask.empty() && (mask.type() != CV_8UC1 || mask.size() != grey_.size())) {
+    throw std::invalid_argument("FeatureDetector: mask must be CV_8UC1 of the image's size");
+  }
+  detector_->detect(grey_, candidates, mask);
+  // ORB filters by the mask before its budget; others may not honour it at all.
+  if (!mask.empty()) cv::KeyPointsFilter::runByPixelsMask(candidates, mask);
   if (params_.adapt_fast_threshold && params_.name == "ORB") {
     const auto n = static_cast<int>(candidates.size());
     if (n >= max_candidates_) {

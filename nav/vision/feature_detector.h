@@ -57,8 +57,9 @@ class FeatureDetector {
   explicit FeatureDetector(const FeatureDetectorParams& params = {});
 
   // `image`: CV_8UC1 grey or CV_8UC3 BGR (std::invalid_argument otherwise). Keypoints
-  // come strongest first.
-  Features Detect(const cv::Mat& image);
+  // come strongest first. `mask` (optional, CV_8UC1 of the image's size): detections only
+  // where it is non-zero, before the candidate budget is spent.
+  Features Detect(const cv::Mat& image, const cv::Mat& mask = cv::Mat());
 
   static const std::vector<std::string>& DetectorNames();
   const FeatureDetectorParams& params() const { return params_; }

@@ -30,7 +30,8 @@ VisionFrontend::VisionFrontend(const CameraIntrinsics& intrinsics, const VisionF
       undistorter_(intrinsics, params.undistort),
       undistorted_(Pinhole(intrinsics, undistorter_.new_camera_matrix())),
       projector_(undistorted_, params.projection),
-      detector_(params.detector) {
+      detector_(params.detector),
+      keypoint_undistorter_(intrinsics, undistorter_.new_camera_matrix(), FeatureDetector::kBorderPx) {
   if (params_.clahe_clip_limit > 0.0) {
     clahe_ = cv::createCLAHE(params_.clahe_clip_limit, cv::Size(params_.clahe_tiles, params_.clahe_tiles));
   }
@@ -47,18 +48,37 @@ const cv::Mat& VisionFrontend::Prepare(const msgs::Image& frame) {
   }
   if (clahe_) clahe_->apply(grey_.pixels, grey_.pixels);
   grey_.t_sample = frame.t_sample;
+  if (params_.undistort_mode == UndistortMode::kKeypoints) return grey_.pixels;
   undistorter_.Undistort(grey_, undistorted_frame_);
   return undistorted_frame_.pixels;
 }
 
 const Features& VisionFrontend::Detect() {
-  features_ = detector_.Detect(undistorted_frame_.pixels);
+  DetectKeypoints();
+  UndistortKeypoints();
+  return features_;
+}
+
+const Features& VisionFrontend::DetectKeypoints() {
+  if (params_.undistort_mode == UndistortMode::kKeypoints) {
+    features_ = detector_.Detect(grey_.pixels, keypoint_undistorter_.mask());
+  } else {
+    features_ = detector_.Detect(undistorted_frame_.pixels);
+  }
+  return features_;
+}
+
+void VisionFrontend::UndistortKeypoints() {
+  raw_pixels_.clear();
+  for (const cv::KeyPoint& k : features_.keypoints) raw_pixels_.push_back(k.pt);
+  if (params_.undistort_mode == UndistortMode::kKeypoints) {
+    keypoint_undistorter_.Undistort(raw_pixels_, pixels_);
+  } else {
+    pixels_ = raw_pixels_;  // detected on an undistorted frame already
+  }
   // The rays depend on the pixels only: computed once, projected with as many poses as
   // the pipeline needs (before and after a fix).
-  pixels_.clear();
-  for (const cv::KeyPoint& k : features_.keypoints) pixels_.push_back(k.pt);
   projector_.PixelsToRays_C(pixels_, rays_C_);
-  return features_;
 }
 
 bool VisionFrontend::Project(const Eigen::Quaterniond& q_WB, const Eigen::Vector3d& p_WB, double height_m,

@@ -1,8 +1,9 @@
 #pragma once
 // The front of the vision pipeline, one frame at a time: grey, contrast equalised
 // (CLAHE: aerial texture is often flat, and FAST's fixed threshold would find nothing
-// on a bare parking lot), undistorted, features detected, keypoints projected onto the
-// ground with a pose estimate. The stages are public so `boomerang bench nav` can time
+// on a bare parking lot), features detected, their positions undistorted (or, as an
+// option, the whole frame undistorted first), keypoints projected onto the ground with a
+// pose estimate. The stages are public so `boomerang bench nav` can time
 // each one; Process() runs them all. Buffers are reused from frame to frame.
 #include <vector>
 
@@ -13,10 +14,16 @@
 #include "nav/vision/feature_detector.h"
 #include "nav/vision/ground_feature.h"
 #include "nav/vision/ground_projection.h"
+#include "nav/vision/keypoint_undistorter.h"
 #include "nav/vision/undistorter.h"
 #include "rig/msgs/image.h"
 
 namespace boomerang::nav {
+
+// What is undistorted: the detected keypoints' positions (ORB-SLAM's way: one small
+// calculation per kept point) or every frame before detection (a full-frame remap,
+// ~1.3 ms at 640x480 here; the descriptors then see straight lines straight).
+enum class UndistortMode { kKeypoints, kFrame };
 
 struct VisionFrontendParams {
   // ORB with an adaptive FAST threshold: over busy ground it rises (ORB's cost grows
@@ -24,6 +31,7 @@ struct VisionFrontendParams {
   // it falls to find corners at all.
   FeatureDetectorParams detector{.max_features = 400, .adapt_fast_threshold = true};
   UndistorterParams undistort;
+  UndistortMode undistort_mode = UndistortMode::kKeypoints;
   GroundProjectorParams projection;
   // CLAHE clip limit; 0 turns contrast equalisation off. [0, 40].
   double clahe_clip_limit = 2.0;
@@ -41,11 +49,16 @@ class VisionFrontend {
   // Throws std::invalid_argument for params out of range.
   VisionFrontend(const CameraIntrinsics& intrinsics, const VisionFrontendParams& params = {});
 
-  // Grey, equalised, undistorted; the result stays valid until the next call.
+  // Grey, equalised and, in UndistortMode::kFrame, undistorted: the frame features are
+  // detected on. The result stays valid until the next call.
   // std::invalid_argument for a frame of the wrong size or type.
   const cv::Mat& Prepare(const msgs::Image& frame);
-  // Detects on the last prepared frame.
+  // Detects on the last prepared frame: DetectKeypoints() then UndistortKeypoints().
   const Features& Detect();
+  // The two halves of Detect(), public so `boomerang bench nav` can time each: the
+  // detector alone, then the kept points' undistorted positions and camera rays.
+  const Features& DetectKeypoints();
+  void UndistortKeypoints();
   // Projects the last detected keypoints with the body pose estimate; `height_m` is the
   // body origin's height above the ground. Keypoints whose ray misses the ground are
   // left out. Returns false (and an empty `out`) below min_height_m.
@@ -58,7 +71,7 @@ class VisionFrontend {
   const Features& features() const { return features_; }
   const FeatureDetector& detector() const { return detector_; }
   const VisionFrontendParams& params() const { return params_; }
-  // The pinhole model of the prepared frames (undistorted: no distortion).
+  // The pinhole model of the undistorted positions (GroundFeature::pixel; no distortion).
   const CameraIntrinsics& undistorted_intrinsics() const { return undistorted_; }
 
  private:
@@ -69,9 +82,11 @@ class VisionFrontend {
   FeatureDetector detector_;
   cv::Ptr<cv::CLAHE> clahe_;
   msgs::Image grey_;
+  KeypointUndistorter keypoint_undistorter_;
   msgs::Image undistorted_frame_;
   Features features_;
-  std::vector<cv::Point2f> pixels_;
+  std::vector<cv::Point2f> raw_pixels_;
+  std::vector<cv::Point2f> pixels_;  // undistorted
   std::vector<Eigen::Vector3d> rays_C_;  // of the detected keypoints, camera frame
 };
 

@@ -181,6 +181,8 @@ void BindVisualNavigation(ConfigNode& n, nav::VisualNavigationParams& p) {
   n.Get("min_distance_px", d.min_distance_px, Range::Between(0, 1000));
   n.Get("fast_threshold", d.fast_threshold, Range::Between(1, 255));
   n.Get("clahe_clip_limit", p.frontend.clahe_clip_limit, Range::Between(0, 40));
+  GetEnum(n, "undistort", p.frontend.undistort_mode,
+          {{"keypoints", nav::UndistortMode::kKeypoints}, {"frame", nav::UndistortMode::kFrame}});
   n.Get("cell_size_m", p.map.cell_size_m, Range::Between(0.01, 10000));
   n.Get("max_points_per_cell", p.map.max_points_per_cell, Range::Between(1, 1000000));
   n.Get("map_every_n_frames", p.map_every_n_frames, Range::Between(1, 1000));

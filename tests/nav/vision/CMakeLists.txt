@@ -6,7 +6,7 @@ boomerang_test(nav_vision_tests
 
 # Feature detection, ground projection and the vision front end (synthetic images, no renderer).
 boomerang_test(nav_vision_features_tests
-  SOURCES feature_detector_test.cpp ground_projection_test.cpp vision_frontend_test.cpp
+  SOURCES feature_detector_test.cpp ground_projection_test.cpp vision_frontend_test.cpp keypoint_undistorter_test.cpp
   LINKS boomerang_nav_vision opencv_imgproc opencv_calib3d
   LABELS nav)
 
