@@ -113,6 +113,23 @@ TEST_CASE("A 5 s camera blackout on the way home is bridged on dead reckoning", 
   CHECK(inside == 0);
   CHECK(before == 10);
   CHECK(after == 10);
+  // With the GPS good, a frame that neither maps (every 2nd) nor checks the GPS (every
+  // 5th) is not processed: 2 in 5 in cruise. Without the GPS every frame is.
+  int cruise_with_gps = 0, unused_with_gps = 0, unused_without_gps = 0;
+  for (const rig::VisionLogRow& row : r.vision_log) {
+    const bool unused = row.reason.rfind("unused", 0) == 0;
+    if (unused) CHECK(row.features == 0);
+    if (!row.gps_good) {
+      unused_without_gps += unused;
+    } else if (row.height_true_m > 50.0) {
+      ++cruise_with_gps;
+      unused_with_gps += unused;
+    }
+  }
+  REQUIRE(cruise_with_gps > 500);
+  CHECK(unused_without_gps == 0);
+  CHECK(unused_with_gps >= cruise_with_gps * 3 / 10);
+  CHECK(unused_with_gps <= cruise_with_gps * 2 / 5);
 }
 
 TEST_CASE("A GPS that jumps away is caught on the map and the drone still comes home", "[mission][autzen]") {
