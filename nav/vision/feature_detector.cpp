@@ -158,11 +158,15 @@ Features FeatureDetector::Detect(const cv::Mat& image, const cv::Mat& mask) {
   if (!mask.empty() && (mask.type() != CV_8UC1 || mask.size() != grey_.size())) {
     throw std::invalid_argument("FeatureDetector: mask must be CV_8UC1 of the image's size");
   }
-  detector_->detect(grey_, candidates, mask);
-  // ORB filters by the mask before its budget; others may not honour it at all.
+  // ORB would resize the mask for each pyramid level, with the same exact-linear resize
+  // as the image: that cost more than the masked-out corners save. It detects on the
+  // whole frame and the mask filters after. Others may not honour a mask at all.
+  const bool orb = params_.name == "ORB";
+  detector_->detect(grey_, candidates, orb ? cv::Mat() : mask);
+  const auto detected = static_cast<int>(candidates.size());
   if (!mask.empty()) cv::KeyPointsFilter::runByPixelsMask(candidates, mask);
-  if (params_.adapt_fast_threshold && params_.name == "ORB") {
-    const auto n = static_cast<int>(candidates.size());
+  if (params_.adapt_fast_threshold && orb) {
+    const int n = detected;  // against ORB's own budget, masked-out corners included
     if (n >= max_candidates_) {
       fast_threshold_ = std::min(params_.max_fast_threshold, fast_threshold_ + 2);
     } else if (2 * n < 3 * params_.max_features) {

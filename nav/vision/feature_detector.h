@@ -58,7 +58,7 @@ class FeatureDetector {
 
   // `image`: CV_8UC1 grey or CV_8UC3 BGR (std::invalid_argument otherwise). Keypoints
   // come strongest first. `mask` (optional, CV_8UC1 of the image's size): detections only
-  // where it is non-zero, before the candidate budget is spent.
+  // where it is non-zero (for ORB applied to its candidates, after its budget).
   Features Detect(const cv::Mat& image, const cv::Mat& mask = cv::Mat());
 
   static const std::vector<std::string>& DetectorNames();

@@ -5,19 +5,14 @@
 #include <opencv2/imgproc.hpp>
 
 #include "nav/vision/vision_frontend.h"
+#include "tests/nav/vision/test_cameras.h"
 
 using namespace boomerang;
 using namespace boomerang::nav;
 
+using boomerang::nav::testing::Barrel640;
+
 namespace {
-// The shipped IMX219 camera: a mild barrel.
-CameraIntrinsics Barrel640() {
-  CameraIntrinsics k;
-  k.image_size = cv::Size(640, 480);
-  k.camera_matrix = cv::Matx33d(529.62, 0, 319.5, 0, 529.62, 239.5, 0, 0, 1);
-  k.distortion = cv::Vec<double, 5>(-0.18, 0.05, 0.0005, -0.0003, 0.0);
-  return k;
-}
 
 // Undistorted pixel -> raw pixel through the Brown-Conrady model (cv::projectPoints).
 cv::Point2f Distort(const CameraIntrinsics& k, cv::Point2f u) {

@@ -3,17 +3,14 @@
 #include <catch2/catch.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "tests/nav/vision/test_cameras.h"
+
 using namespace boomerang;
 using namespace boomerang::nav;
 
-namespace {
-CameraIntrinsics Pinhole640() {
-  CameraIntrinsics k;
-  k.image_size = cv::Size(640, 480);
-  k.camera_matrix = cv::Matx33d(529.62, 0, 319.5, 0, 529.62, 239.5, 0, 0, 1);
-  return k;
-}
+using boomerang::nav::testing::Pinhole640;
 
+namespace {
 // A textured frame: random blobs, fixed seed.
 msgs::Image Texture(double contrast) {
   cv::Mat noise(120, 160, CV_8UC1);
