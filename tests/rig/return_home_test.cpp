@@ -47,7 +47,7 @@ void CheckReturnHome(const rig::TrialResult& r, bool loc_rmse_met = true) {
   if (loc_rmse_met) {
     CHECK(Metric(r, "loc_rmse_m") <= 2.0);
   } else {
-    // Not met on every seed of the 2 km route (seed 3: 2.29 m): the map inherits how far
+    // Not met on every seed of the 2 km route (seed 3: 2.27 m): the map inherits how far
     // the GPS error drifted between take-off and the mapping of each place (about
     // 1.5 m per axis over four minutes). Reported, not hidden; issue 4 stays open on it.
     CHECK_NOFAIL(Metric(r, "loc_rmse_m") <= 2.0);
