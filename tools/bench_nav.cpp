@@ -157,9 +157,9 @@ nlohmann::json RunBenchNav(const BenchNavOptions& o) {
   j["keypoints_last"] = frontend.features().keypoints.size();
   j["map_points"] = map.Stats().points;
   j["undistort_mode"] = vp.frontend.undistort_mode == nav::UndistortMode::kKeypoints ? "keypoints" : "frame";
-  j["stages"] = {{"prepare", stage(t_prepare)}, {"undistort", stage(t_undistort)}, {"detect", stage(t_detect)},   {"project", stage(t_project)},
-                 {"match", stage(t_match)},         {"ransac", stage(t_ransac)},   {"filter", stage(t_filter)},
-                 {"total", stage(t_total)}};
+  j["stages"] = {{"prepare", stage(t_prepare)}, {"detect", stage(t_detect)}, {"undistort", stage(t_undistort)},
+                 {"project", stage(t_project)}, {"match", stage(t_match)},   {"ransac", stage(t_ransac)},
+                 {"filter", stage(t_filter)},   {"total", stage(t_total)}};
   j["note"] =
       "prepare = grey + CLAHE (+ the frame's remap when undistort_mode is frame); detect = ORB keypoints, thinning, "
       "descriptors; undistort = the kept keypoints' positions and rays; filter = ESKF position and yaw update";

@@ -21,8 +21,9 @@
 namespace boomerang::nav {
 
 // What is undistorted: the detected keypoints' positions (ORB-SLAM's way: one small
-// calculation per kept point) or every frame before detection (a full-frame remap,
-// ~1.3 ms at 640x480 here; the descriptors then see straight lines straight).
+// calculation per kept point) or every frame before detection (a full-frame remap, 13 %
+// of the front end's instructions at 640x480; the descriptors then see straight lines
+// straight).
 enum class UndistortMode { kKeypoints, kFrame };
 
 struct VisionFrontendParams {
