@@ -114,6 +114,7 @@ bool Eskf::Initialize(const msgs::ImuSample& averaged_at_rest, const msgs::MagSa
   b_a_.setZero();
   b_g_ = params_.init_gyro_bias_from_rest ? averaged_at_rest.w_WB_B : Vector3d::Zero();
   b_baro_ = 0.0;
+  b_gps_.setZero();  // the GPS's frame at initialisation is the filter's frame
 
   P_.setZero();
   P_.block<3, 3>(kP, kP) = position_sigma_m.cwiseAbs2().asDiagonal();
@@ -209,6 +210,12 @@ void Eskf::Predict(const msgs::ImuSample& imu) {
     P_(kBg + i, kBg + i) += qbg;
   }
   P_(kBaro, kBaro) += Square(params_.baro_bias_random_walk) * dt;
+  // The GPS wander as a random walk with the Gauss-Markov process's short-term rate,
+  // 2 sigma^2 / tau: no pull back towards the GPS's frame of the take-off, which the
+  // filter cannot observe and does not need.
+  const double q_gps = 2.0 * Square(params_.gps_bias_sigma_m) / params_.gps_bias_time_constant_s * dt;
+  P_(kGpsBias, kGpsBias) += q_gps;
+  P_(kGpsBias + 1, kGpsBias + 1) += q_gps;
   if (imu.accel_clipped != 0) {
     // The specific force along a clipped axis was at least full scale: how much more, the
     // sample does not say. Its velocity change is that uncertain, along that axis in W.
@@ -262,7 +269,7 @@ bool Eskf::StateAt(msgs::TimeNs t, KinematicState* s) {
 template <int M>
 UpdateStatus Eskf::Correct(const Eigen::Matrix<double, M, 1>& y, const Eigen::Matrix<double, M, kN>& H,
                            const Eigen::Matrix<double, M, M>& R, double gate_chi2, bool heading_only) {
-  // H picks a few states (2 to 6 of the 16 columns are non-zero): every product with H
+  // H picks a few states (2 to 6 of the 18 columns are non-zero): every product with H
   // runs over those columns only.
   std::array<int, kN> sel{};
   int n_sel = 0;
@@ -285,7 +292,7 @@ UpdateStatus Eskf::Correct(const Eigen::Matrix<double, M, 1>& y, const Eigen::Ma
   if (llt.info() != Eigen::Success) return UpdateStatus::kSkipped;
   const double d2 = y.dot(llt.solve(y));
   if (!(d2 <= gate_chi2)) return UpdateStatus::kRejected;  // also rejects NaN
-  // K = P H^T S^-1, with S^-1 from M vector solves (a solve with a 16-column right-hand
+  // K = P H^T S^-1, with S^-1 from M vector solves (a solve with a 18-column right-hand
   // side goes through Eigen's general blocked triangular solver).
   Eigen::Matrix<double, M, M> S_inv;
   for (int j = 0; j < M; ++j) S_inv.col(j) = llt.solve(Eigen::Matrix<double, M, 1>::Unit(j));
@@ -310,7 +317,7 @@ UpdateStatus Eskf::Correct(const Eigen::Matrix<double, M, 1>& y, const Eigen::Ma
   const StateVector dx = K * y;
   // Joseph form, P <- (I - K H) P (I - K H)^T + K R K^T: symmetric positive definite
   // whatever the rounding of K, and right for any gain (the heading-only one above). The
-  // products with I - K H are multiplied out so that no 16x16 matrix product is formed:
+  // products with I - K H are multiplied out so that no 18x18 matrix product is formed:
   // W = P - K (H P), then W (I - K H)^T = W - (W H^T) K^T.
   P_.noalias() -= K.lazyProduct(HP);
   Eigen::Matrix<double, kN, M> WHt = Eigen::Matrix<double, kN, M>::Zero();
@@ -336,6 +343,7 @@ void Eskf::Inject(const StateVector& dx) {
   b_a_ += dx.segment<3>(kBa);
   b_g_ += dx.segment<3>(kBg);
   b_baro_ += dx(kBaro);
+  b_gps_ += dx.segment<2>(kGpsBias);
   // ESKF reset (Solà eq. 287): the error is now zero around the new nominal attitude.
   // G = I except G_thetatheta, so G P G^T only touches the theta rows and columns.
   const Matrix3d G = Matrix3d::Identity() - Skew(0.5 * dtheta);
@@ -352,23 +360,24 @@ GpsUpdateResult Eskf::UpdateGps(const msgs::GpsFix& fix) {
   if (!initialized_ || !fix.has_fix) return result;
   KinematicState past;
   if (!StateAt(fix.t_sample, &past)) return result;
-  const double sigma_h = fix.horizontal_accuracy_m > 0.0
-                             ? std::max(fix.horizontal_accuracy_m, params_.gps_min_sigma_m)
-                             : params_.gps_horizontal_sigma_m;
+  const double var_h = GpsWhiteVariance(fix.horizontal_accuracy_m);
   const double sigma_v = fix.vertical_accuracy_m > 0.0 ? std::max(fix.vertical_accuracy_m, params_.gps_min_sigma_m)
                                                        : params_.gps_vertical_sigma_m;
 
   if (params_.gps_use_vertical) {
-    const Eigen::Matrix<double, 3, 1> y = fix.p_W - past.p_W;
+    Eigen::Matrix<double, 3, 1> y = fix.p_W - past.p_W;
+    y.head<2>() -= b_gps_;
     Eigen::Matrix<double, 3, kN> H = Eigen::Matrix<double, 3, kN>::Zero();
     H.block<3, 3>(0, kP).setIdentity();
-    const Matrix3d R = Vector3d(sigma_h * sigma_h, sigma_h * sigma_h, sigma_v * sigma_v).asDiagonal();
+    H.block<2, 2>(0, kGpsBias).setIdentity();
+    const Matrix3d R = Vector3d(var_h, var_h, sigma_v * sigma_v).asDiagonal();
     result.position = Correct<3>(y, H, R, params_.gps_position_gate_chi2);
   } else {
-    const Eigen::Matrix<double, 2, 1> y = (fix.p_W - past.p_W).head<2>();
+    const Eigen::Matrix<double, 2, 1> y = (fix.p_W - past.p_W).head<2>() - b_gps_;
     Eigen::Matrix<double, 2, kN> H = Eigen::Matrix<double, 2, kN>::Zero();
     H.block<2, 2>(0, kP).setIdentity();
-    const Eigen::Matrix2d R = sigma_h * sigma_h * Eigen::Matrix2d::Identity();
+    H.block<2, 2>(0, kGpsBias).setIdentity();
+    const Eigen::Matrix2d R = var_h * Eigen::Matrix2d::Identity();
     result.position = Correct<2>(y, H, R, params_.gps_position_gate_chi2);
   }
   if (result.position == UpdateStatus::kAccepted) {
@@ -378,7 +387,7 @@ GpsUpdateResult Eskf::UpdateGps(const msgs::GpsFix& fix) {
     ++counters_.gps_position_rejected;
     ++gps_rejections_in_a_row_;
     if (params_.gps_reset_after_rejections > 0 && gps_rejections_in_a_row_ >= params_.gps_reset_after_rejections) {
-      result.position = ResetToGps(fix, past, sigma_h, sigma_v);
+      result.position = ResetToGps(fix, past, var_h, sigma_v);
       result.velocity = UpdateStatus::kReset;
       return result;
     }
@@ -395,9 +404,17 @@ GpsUpdateResult Eskf::UpdateGps(const msgs::GpsFix& fix) {
   return result;
 }
 
-UpdateStatus Eskf::ResetToGps(const msgs::GpsFix& fix, const KinematicState& past, double sigma_h, double sigma_v) {
-  // Carry the fix forward over its latency with the filter's own motion since then.
+double Eskf::GpsWhiteVariance(double reported_accuracy_m) const {
+  // A fix that reports no accuracy gives no total to split: the default is the white part.
+  if (!(reported_accuracy_m > 0.0)) return Square(params_.gps_horizontal_sigma_m);
+  return std::max(Square(reported_accuracy_m) - Square(params_.gps_bias_sigma_m), Square(params_.gps_min_sigma_m));
+}
+
+UpdateStatus Eskf::ResetToGps(const msgs::GpsFix& fix, const KinematicState& past, double var_h, double sigma_v) {
+  // Carry the fix forward over its latency with the filter's own motion since then; the
+  // wander estimate stays, so the position becomes fix - b_gps.
   Vector3d dp = fix.p_W - past.p_W;
+  dp.head<2>() -= b_gps_;
   if (!params_.gps_use_vertical) dp.z() = 0.0;
   const Vector3d dv = fix.v_W - past.v_W;
   p_ += dp;
@@ -408,7 +425,13 @@ UpdateStatus Eskf::ResetToGps(const msgs::GpsFix& fix, const KinematicState& pas
     P_.row(i).setZero();
     P_.col(i).setZero();
   }
-  P_(kP, kP) = P_(kP + 1, kP + 1) = sigma_h * sigma_h;
+  // p_h = z_h - b_gps: its correlations are b_gps's, negated, and its variance adds the
+  // fix's white part to b_gps's (exact, so P stays positive semi-definite).
+  for (int i = 0; i < 2; ++i) {
+    P_.row(kP + i) = -P_.row(kGpsBias + i);
+    P_.col(kP + i) = -P_.col(kGpsBias + i);
+  }
+  P_.block<2, 2>(kP, kP) = var_h * Eigen::Matrix2d::Identity() + P_.block<2, 2>(kGpsBias, kGpsBias);
   if (params_.gps_use_vertical) P_(kP + 2, kP + 2) = sigma_v * sigma_v;
   for (int i = 0; i < 3; ++i) P_(kV + i, kV + i) = Square(params_.gps_velocity_sigma_mps);
   history_.Shift(dp, dv, Quaterniond::Identity());

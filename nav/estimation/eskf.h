@@ -1,9 +1,9 @@
 #pragma once
 // Error-state Kalman filter for IMU-driven navigation (J. Solà, "Quaternion kinematics
 // for the error-state Kalman filter", 2017, sections 5 and 6; local (body-frame)
-// attitude error). The nominal state integrates the IMU; a 16-dimensional error state
+// attitude error). The nominal state integrates the IMU; an 18-dimensional error state
 // carries the covariance:
-//   dx = [dp_W(3) dv_W(3) dtheta_B(3) db_a(3) db_g(3) db_baro(1)]
+//   dx = [dp_W(3) dv_W(3) dtheta_B(3) db_a(3) db_g(3) db_baro(1) db_gps(2)]
 // Everything is fixed-size: Predict() and the updates never touch the heap.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -51,7 +51,18 @@ struct EskfParams {
   double gps_horizontal_sigma_m = 1.5;    // > 0: used when a fix reports no accuracy (<= 0)
   double gps_vertical_sigma_m = 3.0;      // > 0: likewise
   double gps_min_sigma_m = 0.1;           // > 0: floor on the reported accuracies
-  double gps_velocity_sigma_mps = 0.2;    // > 0: GpsFix has no velocity accuracy
+  double gps_velocity_sigma_mps = 0.1;    // > 0: GpsFix has no velocity accuracy; twice an M8's 0.05 m/s
+  // Most of a GNSS position error is slow (atmosphere, orbits, multipath): a horizontal
+  // random-walk state b_gps takes it, z_h = p_h + b_gps + white. b_gps is 0 at
+  // initialisation, so the filter's frame is the GPS's frame at take-off (the frame of
+  // home and of the map) and only the GPS's wander since then is estimated; the IMU and
+  // the GPS velocity, which has no such error, tell the wander from real motion.
+  // gps_bias_sigma_m is the slow share of the reported horizontal accuracy: the white
+  // part is sqrt(accuracy^2 - sigma^2), floored at gps_min_sigma_m. 0 turns the state off:
+  // the whole reported accuracy is then white.
+  double gps_bias_sigma_m = 2.0;          // >= 0: m per axis, stationary 1-sigma of the slow part
+  double gps_bias_time_constant_s = 600.0;  // > 0: its correlation time; the state's random walk
+                                            // is sigma * sqrt(2 / tau) per sqrt(s)
   // Fuse GPS z (the caller makes it height above take-off). Off by default, as in PX4's
   // EKF2: the barometer is the height source, and GNSS height wanders by metres over
   // minutes, which the filter would otherwise take as a real climb (measured: a 10 m
@@ -128,9 +139,9 @@ struct EskfCounters {
 
 class Eskf {
  public:
-  static constexpr int kN = 16;  // error-state dimension
+  static constexpr int kN = 18;  // error-state dimension
   // Offsets of the error-state blocks.
-  static constexpr int kP = 0, kV = 3, kTheta = 6, kBa = 9, kBg = 12, kBaro = 15;
+  static constexpr int kP = 0, kV = 3, kTheta = 6, kBa = 9, kBg = 12, kBaro = 15, kGpsBias = 16;
   using StateVector = Eigen::Matrix<double, kN, 1>;
   using Covariance = Eigen::Matrix<double, kN, kN>;
 
@@ -151,7 +162,7 @@ class Eskf {
   // filter time is dropped (counted).
   void Predict(const msgs::ImuSample& imu);
 
-  // Position and velocity, each gated on its own. The fix is compared with the state at
+  // Position (against p + b_gps) and velocity, each gated on its own. The fix is compared with the state at
   // its t_sample (from the history), the correction is applied now.
   GpsUpdateResult UpdateGps(const msgs::GpsFix& fix);
   // Height above take-off: z + baro bias.
@@ -186,6 +197,11 @@ class Eskf {
   const Eigen::Vector3d& accel_bias() const { return b_a_; }
   const Eigen::Vector3d& gyro_bias() const { return b_g_; }
   double baro_bias() const { return b_baro_; }
+  // The GPS's horizontal wander since initialisation, as estimated (east, north), m.
+  const Eigen::Vector2d& gps_bias() const { return b_gps_; }
+  // The white variance, m^2, of a fix's horizontal position: its reported accuracy (or
+  // gps_horizontal_sigma_m) less the slow share the b_gps state carries.
+  double GpsWhiteVariance(double reported_accuracy_m) const;
   const Covariance& covariance() const { return P_; }
   const EskfCounters& counters() const { return counters_; }
   // GPS position fixes refused by the gate since the last one accepted.
@@ -201,7 +217,7 @@ class Eskf {
   void Inject(const StateVector& dx);
   void RecordHistory(bool force);
   bool StateAt(msgs::TimeNs t, KinematicState* s);
-  UpdateStatus ResetToGps(const msgs::GpsFix& fix, const KinematicState& past, double sigma_h, double sigma_v);
+  UpdateStatus ResetToGps(const msgs::GpsFix& fix, const KinematicState& past, double var_h, double sigma_v);
   UpdateStatus ResetHeightToBaro(double innovation_m, double sigma_m);
 
   EskfParams params_;
@@ -216,6 +232,7 @@ class Eskf {
   Eigen::Vector3d b_a_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d b_g_ = Eigen::Vector3d::Zero();
   double b_baro_ = 0.0;
+  Eigen::Vector2d b_gps_ = Eigen::Vector2d::Zero();
   Covariance P_ = Covariance::Zero();
 
   msgs::ImuSample last_imu_;

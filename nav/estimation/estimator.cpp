@@ -66,9 +66,8 @@ void Estimator::TryInitialize(msgs::TimeNs t) {
   if (params_.use_gps && gps_count_ > 0) {
     const Eigen::Vector3d gps_mean = gps_sum_ / static_cast<double>(gps_count_);
     p0.head<2>() = gps_mean.head<2>();
-    const double s = gps_last_accuracy_m_ > 0.0 ? std::max(gps_last_accuracy_m_, ep.gps_min_sigma_m)
-                                                : ep.gps_horizontal_sigma_m;
-    sigma0.head<2>().setConstant(s);
+    // Only the fix's white part: its slow error defines the frame (the filter's b_gps is 0 here).
+    sigma0.head<2>().setConstant(std::sqrt(eskf_.GpsWhiteVariance(gps_last_accuracy_m_)));
     if (params_.gps_height_relative_to_takeoff) {
       gps_height_offset_m_ = gps_mean.z() - params_.initial_height_m;
       has_gps_height_offset_ = true;

@@ -1,6 +1,7 @@
 // ESKF against synthetic sensors from known trajectories.
 #include "nav/estimation/eskf.h"
 
+#include <Eigen/Eigenvalues>
 #include <catch2/catch.hpp>
 #include <cstring>
 #include <vector>
@@ -126,6 +127,54 @@ TEST_CASE("ESKF on a circle with delayed GPS: position RMSE below the GPS noise"
   CHECK(f.counters().gps_position_rejected <= 2);
 }
 
+// Flies a circle while the GPS position wanders away at wander_rate (a Gauss-Markov
+// error's short-term drift) and its velocity stays true. Returns the final horizontal
+// estimate minus truth, and the GPS-bias estimate.
+struct WanderRun {
+  Eigen::Vector2d error = Eigen::Vector2d::Zero();
+  Eigen::Vector2d bias = Eigen::Vector2d::Zero();
+};
+WanderRun FlyThroughGpsWander(double gps_bias_sigma_m, const Eigen::Vector2d& wander_rate, double t_end_s) {
+  SensorSimParams sp = RestSensors();
+  sp.gps_horizontal_sigma_m = 0.7;   // the white part; the wander is added below
+  sp.gps_velocity_sigma_mps = 0.05;  // an M8's Doppler velocity: what tells the wander from motion
+  SensorSim sim(CircleTrajectory(Eigen::Vector3d(10, 20, 0.0), 30.0, 0.2, 2.0, 4.0), sp, 3);
+  EskfParams p = MatchedParams(sp);
+  p.gps_bias_sigma_m = gps_bias_sigma_m;
+  Eskf f(p);
+  REQUIRE(InitializeAtRest(f, sim, 1.0, Eigen::Vector3d(0.7, 0.7, 0.1)));
+  Schedule sc;
+  sc.t_end_s = t_end_s;
+  RunSchedule(f, sim, sc, NoStep, [&](msgs::GpsFix& fix, Eskf& filter) {
+    fix.p_W.head<2>() += wander_rate * msgs::ToSeconds(fix.t_sample);
+    fix.horizontal_accuracy_m = std::hypot(0.7, 2.0);  // what an M8-class receiver reports
+    filter.UpdateGps(fix);
+  });
+  WanderRun r;
+  r.error = (f.p_W() - sim.Truth(msgs::FromSeconds(t_end_s)).p_W).head<2>();
+  r.bias = f.gps_bias();
+  return r;
+}
+
+TEST_CASE("ESKF GPS-bias state takes a slow GPS wander that the velocity does not show", "[eskf]") {
+  const Eigen::Vector2d rate(0.016, -0.012);  // 2 cm/s: 3 m in 150 s
+  const double t_end = 150.0;
+  const Eigen::Vector2d wander = rate * t_end;
+  // The same noise with and without the wander: the difference is what the wander did.
+  const WanderRun on = FlyThroughGpsWander(2.0, rate, t_end);
+  const WanderRun on_still = FlyThroughGpsWander(2.0, Eigen::Vector2d::Zero(), t_end);
+  const WanderRun off = FlyThroughGpsWander(0.0, rate, t_end);
+  const WanderRun off_still = FlyThroughGpsWander(0.0, Eigen::Vector2d::Zero(), t_end);
+  const double moved_on = (on.error - on_still.error).norm();
+  const double moved_off = (off.error - off_still.error).norm();
+  INFO("the 3 m wander moved the estimate " << moved_on << " m with the state, " << moved_off
+                                            << " m without; bias " << on.bias.transpose());
+  CHECK(moved_off > 0.6 * wander.norm());  // the white model follows the GPS away
+  CHECK(moved_on < 0.15 * wander.norm());
+  CHECK((on.bias - on_still.bias - wander).norm() < 0.15 * wander.norm());
+  CHECK(off.bias.norm() == 0.0);
+}
+
 TEST_CASE("ESKF places a delayed GPS fix at its t_sample", "[eskf]") {
   // 0.3 s latency at 6 m/s: a filter that took the fix as current would lag 1.8 m.
   auto rmse = [](bool stamp_at_arrival, bool use_vertical) {
@@ -192,6 +241,7 @@ TEST_CASE("ESKF resets to GPS after persistent rejections", "[eskf]") {
   SensorSim sim(StaticTrajectory(Eigen::Vector3d(0, 0, 0), 0, 0, 0), sp, 5);
   EskfParams p = MatchedParams(sp);
   p.gps_reset_after_rejections = 5;
+  p.gps_bias_sigma_m = GENERATE(0.0, 1.0);  // white GPS, and the GPS-bias state on
   Eskf f(p);
   // Start 200 m from the truth and confident about it: every fix is rejected until the reset.
   msgs::ImuSample imu = sim.Imu(0);
@@ -209,6 +259,9 @@ TEST_CASE("ESKF resets to GPS after persistent rejections", "[eskf]") {
   CHECK(statuses.back() == UpdateStatus::kAccepted);
   CHECK(f.counters().gps_resets == 1);
   CHECK(f.p_W().head<2>().norm() < 5.0);
+  // The reset keeps the covariance a covariance (with the bias state: p = fix - b_gps).
+  const Eigen::SelfAdjointEigenSolver<Eskf::Covariance> eig(f.covariance());
+  CHECK(eig.eigenvalues().minCoeff() > -1e-12);
 }
 
 TEST_CASE("ESKF dead reckoning without GPS: error grows but stays within 3 sigma", "[eskf]") {

@@ -34,6 +34,7 @@ inline EskfParams MatchedParams(const SensorSimParams& s) {
   p.mag_declination_rad = s.mag_declination_rad;
   p.mag_inclination_rad = s.mag_inclination_rad;
   p.gps_velocity_sigma_mps = s.gps_velocity_sigma_mps;
+  p.gps_bias_sigma_m = 0.0;  // the simulator's GPS error is white
   return p;
 }
 
