@@ -34,7 +34,7 @@ double Metric(const rig::TrialResult& r, const char* key) {
 
 // The issue's bar for a return home: landed within 3 m of the take-off point, the
 // localisation RMSE (home frame) within 2 m, a map fix on 90 % of the GPS-less frames.
-void CheckReturnHome(const rig::TrialResult& r, bool loc_rmse_met = true) {
+void CheckReturnHome(const rig::TrialResult& r) {
   // Reported on success too: the figures the issue asks for, per seed, in the test log.
   WARN(r.scenario << " seed " << r.seed << ": " << r.outcome << ", home_error_m " << r.home_error_m << ", loc_rmse_m "
                   << r.metrics.value("loc_rmse_m", -1.0) << ", loc_max_error_m " << r.metrics.value("loc_max_error_m", -1.0)
@@ -44,14 +44,7 @@ void CheckReturnHome(const rig::TrialResult& r, bool loc_rmse_met = true) {
   INFO("outcome " << r.outcome << " (" << r.outcome_reason << "), metrics " << r.metrics.dump());
   CHECK(r.outcome == "landed");
   CHECK(r.home_error_m <= 3.0);
-  if (loc_rmse_met) {
-    CHECK(Metric(r, "loc_rmse_m") <= 2.0);
-  } else {
-    // Not met on every seed of the 2 km route (seed 3: 2.27 m): the map inherits how far
-    // the GPS error drifted between take-off and the mapping of each place (about
-    // 1.5 m per axis over four minutes). Reported, not hidden; issue 4 stays open on it.
-    CHECK_NOFAIL(Metric(r, "loc_rmse_m") <= 2.0);
-  }
+  CHECK(Metric(r, "loc_rmse_m") <= 2.0);
   CHECK(Metric(r, "fix_rate") >= 0.9);
   CHECK(Metric(r, "gps_lost_at_m") > 400.0);
   CHECK(Metric(r, "map_points") > 1000);
@@ -75,7 +68,7 @@ RETURN_HOME_AUTZEN(5)
 
 #define RETURN_HOME_GENERATED(seed)                                                               \
   TEST_CASE("return_home_generated seed " #seed " lands home", "[mission][generated]") {          \
-    CheckReturnHome(Fly("return_home_generated", seed), false);                                   \
+    CheckReturnHome(Fly("return_home_generated", seed));                                          \
   }
 RETURN_HOME_GENERATED(1)
 RETURN_HOME_GENERATED(2)
@@ -113,8 +106,9 @@ TEST_CASE("A 5 s camera blackout on the way home is bridged on dead reckoning", 
   CHECK(inside == 0);
   CHECK(before == 10);
   CHECK(after == 10);
-  // With the GPS good, a frame that neither maps (every 2nd) nor checks the GPS (every
-  // 5th) is not processed: 2 in 5 in cruise. Without the GPS every frame is.
+  // With the GPS good, a frame that neither maps nor checks the GPS (both every 5th, and
+  // every frame the gate refuses the GPS) is not processed: 4 in 5 in cruise. Without
+  // the GPS every frame is.
   int cruise_with_gps = 0, unused_with_gps = 0, unused_without_gps = 0;
   for (const rig::VisionLogRow& row : r.vision_log) {
     const bool unused = row.reason.rfind("unused", 0) == 0;
@@ -128,8 +122,8 @@ TEST_CASE("A 5 s camera blackout on the way home is bridged on dead reckoning", 
   }
   REQUIRE(cruise_with_gps > 500);
   CHECK(unused_without_gps == 0);
-  CHECK(unused_with_gps >= cruise_with_gps * 3 / 10);
-  CHECK(unused_with_gps <= cruise_with_gps * 2 / 5);
+  CHECK(unused_with_gps >= cruise_with_gps * 7 / 10);
+  CHECK(unused_with_gps <= cruise_with_gps * 4 / 5);
 }
 
 TEST_CASE("A GPS that jumps away is caught on the map and the drone still comes home", "[mission][autzen]") {
