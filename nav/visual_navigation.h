@@ -37,7 +37,7 @@ struct VisualNavigationParams {
   // [1, 1000]: mapping cadence while the GPS is good. At 10 Hz and 12-15 m/s, 5 frames
   // are 6-8 m of flight against a ~100 m footprint at 110 m: each ground point is still
   // inserted a dozen times or more, and sightings merge anyway (measured against every
-  // 2nd frame: the same loc_rmse to 0.01 m, 30 % less map memory, docs/navigation.md).
+  // 2nd frame: the same loc_rmse to 0.013 m, 30 % less map memory, docs/navigation.md).
   int map_every_n_frames = 5;
   double min_map_height_m = 8.0;    // > 0: no mapping below (the imagery is too soft there), m
   // Map fixes use only points first seen at least this long ago, s, >= 0: a point the
