@@ -407,7 +407,9 @@ GpsUpdateResult Eskf::UpdateGps(const msgs::GpsFix& fix) {
 double Eskf::GpsWhiteVariance(double reported_accuracy_m) const {
   // A fix that reports no accuracy gives no total to split: the default is the white part.
   if (!(reported_accuracy_m > 0.0)) return Square(params_.gps_horizontal_sigma_m);
-  return std::max(Square(reported_accuracy_m) - Square(params_.gps_bias_sigma_m), Square(params_.gps_min_sigma_m));
+  const double w2 = Square(params_.gps_white_sigma_m);
+  const double white_share = w2 / (w2 + Square(params_.gps_bias_sigma_m));
+  return std::max(Square(reported_accuracy_m) * white_share, Square(params_.gps_min_sigma_m));
 }
 
 UpdateStatus Eskf::ResetToGps(const msgs::GpsFix& fix, const KinematicState& past, double var_h, double sigma_v) {

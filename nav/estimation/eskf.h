@@ -57,10 +57,13 @@ struct EskfParams {
   // initialisation, so the filter's frame is the GPS's frame at take-off (the frame of
   // home and of the map) and only the GPS's wander since then is estimated; the IMU and
   // the GPS velocity, which has no such error, tell the wander from real motion.
-  // gps_bias_sigma_m is the slow share of the reported horizontal accuracy: the white
-  // part is sqrt(accuracy^2 - sigma^2), floored at gps_min_sigma_m. 0 turns the state off:
-  // the whole reported accuracy is then white.
+  // The reported horizontal accuracy is split in the receiver class's proportions: its
+  // white part is accuracy * w / hypot(w, b), w = gps_white_sigma_m, b = gps_bias_sigma_m
+  // (a fixed b subtracted from it would leave almost nothing white for a receiver that
+  // reports better than b, and every fix would fail the gate). b = 0 turns the state
+  // off: the whole reported accuracy is then white.
   double gps_bias_sigma_m = 2.0;          // >= 0: m per axis, stationary 1-sigma of the slow part
+  double gps_white_sigma_m = 0.7;         // > 0: m per axis, the white part beside it
   double gps_bias_time_constant_s = 600.0;  // > 0: its correlation time; the state's random walk
                                             // is sigma * sqrt(2 / tau) per sqrt(s)
   // Fuse GPS z (the caller makes it height above take-off). Off by default, as in PX4's
@@ -199,8 +202,8 @@ class Eskf {
   double baro_bias() const { return b_baro_; }
   // The GPS's horizontal wander since initialisation, as estimated (east, north), m.
   const Eigen::Vector2d& gps_bias() const { return b_gps_; }
-  // The white variance, m^2, of a fix's horizontal position: its reported accuracy (or
-  // gps_horizontal_sigma_m) less the slow share the b_gps state carries.
+  // The white variance, m^2, of a fix's horizontal position: its reported accuracy's
+  // white share (gps_horizontal_sigma_m when it reports none).
   double GpsWhiteVariance(double reported_accuracy_m) const;
   const Covariance& covariance() const { return P_; }
   const EskfCounters& counters() const { return counters_; }

@@ -119,6 +119,7 @@ void BindEstimator(ConfigNode& n, nav::EstimatorParams& p) {
   n.Get("gps_min_sigma_m", e.gps_min_sigma_m, Range::Positive());
   n.Get("gps_bias_sigma_m", e.gps_bias_sigma_m, Range::NonNegative());
   n.Get("gps_bias_time_constant_s", e.gps_bias_time_constant_s, Range::Positive());
+  n.Get("gps_white_sigma_m", e.gps_white_sigma_m, Range::Positive());
   n.Get("initial_position_sigma_m", e.initial_position_sigma_m, Range::Positive());
   n.Get("initial_height_sigma_m", e.initial_height_sigma_m, Range::Positive());
   n.Get("initial_velocity_sigma_mps", e.initial_velocity_sigma_mps, Range::Positive());

@@ -175,6 +175,18 @@ TEST_CASE("ESKF GPS-bias state takes a slow GPS wander that the velocity does no
   CHECK(off.bias.norm() == 0.0);
 }
 
+TEST_CASE("ESKF splits a fix's reported accuracy in the receiver class's proportions", "[eskf]") {
+  EskfParams p;  // 2.0 m slow, 0.7 m white: an M8 reporting hypot(0.7, 2.0)
+  const Eskf m8(p);
+  CHECK(m8.GpsWhiteVariance(std::hypot(0.7, 2.0)) == Approx(0.49).epsilon(1e-12));
+  // A receiver reporting half that: half the white sigma, not a fixed 2 m subtracted
+  // (which would leave nothing white, and every fix would fail the gate).
+  CHECK(m8.GpsWhiteVariance(0.5 * std::hypot(0.7, 2.0)) == Approx(0.25 * 0.49).epsilon(1e-12));
+  CHECK(m8.GpsWhiteVariance(0.0) == Approx(p.gps_horizontal_sigma_m * p.gps_horizontal_sigma_m));
+  p.gps_bias_sigma_m = 0.0;  // the state off: the whole accuracy is white
+  CHECK(Eskf(p).GpsWhiteVariance(1.5) == Approx(2.25).epsilon(1e-12));
+}
+
 TEST_CASE("ESKF places a delayed GPS fix at its t_sample", "[eskf]") {
   // 0.3 s latency at 6 m/s: a filter that took the fix as current would lag 1.8 m.
   auto rmse = [](bool stamp_at_arrival, bool use_vertical) {
