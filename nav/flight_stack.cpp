@@ -79,6 +79,7 @@ void FlightStack::RunAutopilot(msgs::TimeNs t) {
   autopilot_.SetDestination(out.destination_W);
   control_ = autopilot_.Update(estimate_, t);
   control_.height_m = out.height_setpoint_m;  // the ramped height, straight to the stabiliser
+  control_.max_thrust_ratio = out.max_thrust_ratio;
   if (out.state == msgs::NavState::kTakeoff && estimate_.p_WB.z() < params_.liftoff_height_m) {
     // Still on (or just above) the ground: climb level, with nothing winding up.
     autopilot_.Reset();

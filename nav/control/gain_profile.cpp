@@ -117,7 +117,9 @@ GainProfile TunedGains() {
   GainProfile g;
   g.name = "tuned";
   StabiliserParams& s = g.stabiliser;
-  s.rate_hz = 500.0;
+  // The filter's rate: each step sees a new estimate (at 500 Hz every second one saw the
+  // same). 250 Hz is PX4's attitude-loop rate and ~45x the rate loop's crossover.
+  s.rate_hz = 250.0;
   s.roll_angle = SiPid(6.0, 0.0, 0.0, 3.5);  // rad -> rad/s, capped at 200 deg/s
   s.pitch_angle = s.roll_angle;
   s.roll_rate = SiPid(0.35, 0.05, 0.002, 1.5, 0.3);  // rad/s -> N m

@@ -2,7 +2,7 @@
 // Gain profiles: a complete set of stabiliser and point-to-point autopilot parameters.
 //   "paper": Tables 1 and 2 of the paper, verbatim, run the way Unity ran them
 //            (50 Hz FixedUpdate, per-step sums and differences, degrees). See docs/control.md.
-//   "tuned": our own SI gains for the Phantom-class airframe, attitude at 500 Hz.
+//   "tuned": our own SI gains for the Phantom-class airframe, attitude at 250 Hz.
 #include <string>
 #include <vector>
 

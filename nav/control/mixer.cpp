@@ -159,7 +159,8 @@ void Mixer::PowersOf(const Vec4& f, MotorPowers* power, double* yaw_torque) cons
   *yaw_torque = tz;
 }
 
-bool Mixer::MixUnsaturated(const BodyWrench& desired, const Vec4& d_rp, WrenchMix* out) const {
+bool Mixer::MixUnsaturated(const BodyWrench& desired, const Vec4& d_rp, double lambda_start,
+                           WrenchMix* out) const {
   // Every motor this far inside 0..f_max: the priority solve's clamps and lambda bounds
   // (all computed to a few ulps) are then certainly inactive, so it would return the
   // same lambda and the commanded collective.
@@ -172,7 +173,9 @@ bool Mixer::MixUnsaturated(const BodyWrench& desired, const Vec4& d_rp, WrenchMi
   } else {
     // The full solve bisects yaw(lambda) = tau_z; without saturation the collective stays
     // put and yaw(lambda) = sum -spin_i kQ sqrt((g_i + lambda n_i) / kT) is smooth and
-    // increasing, so Newton reaches the same root in a few steps.
+    // increasing, so Newton reaches the same root in a few steps (one or two from the
+    // last call's root).
+    lambda = std::isfinite(lambda_start) ? lambda_start : 0.0;
     bool converged = false;
     for (int it = 0; it < 20 && !converged; ++it) {
       double yaw = 0.0, slope = 0.0;
@@ -200,6 +203,7 @@ bool Mixer::MixUnsaturated(const BodyWrench& desired, const Vec4& d_rp, WrenchMi
   out->roll_pitch_scale = 1.0;
   out->thrust_limited = false;
   out->yaw_limited = std::abs(yaw_torque - tau_z) > 1e-9 * (1.0 + std::abs(tau_z));
+  out->yaw_lambda = lambda;
   return true;
 }
 
@@ -219,10 +223,14 @@ bool Mixer::RollPitchInFull(const Vec4& d_rp) const {
   return true;
 }
 
-WrenchMix Mixer::MixWrench(const BodyWrench& desired) const {
+WrenchMix Mixer::MixWrench(const BodyWrench& desired, double yaw_lambda_start) const {
   const Vec4 d_rp = desired.torque_B.x() * b_ + desired.torque_B.y() * c_;
   WrenchMix out;
-  if (RollPitchInFull(d_rp) && MixUnsaturated(desired, d_rp, &out)) return out;
+  if (RollPitchInFull(d_rp)) {
+    if (MixUnsaturated(desired, d_rp, yaw_lambda_start, &out)) return out;
+    // A start from a saturated past can leave the feasible range: start from scratch.
+    if (yaw_lambda_start != 0.0 && MixUnsaturated(desired, d_rp, 0.0, &out)) return out;
+  }
   return MixWrenchPrioritised(desired);
 }
 
@@ -268,6 +276,7 @@ WrenchMix Mixer::MixWrenchPrioritised(const BodyWrench& desired) const {
   }
   out.thrust_limited = thrust != desired.thrust_n;
   out.yaw_limited = std::abs(YawTorque(f) - tau_z) > 1e-9 * (1.0 + std::abs(tau_z));
+  out.yaw_lambda = lambda;
   return out;
 }
 

@@ -71,6 +71,9 @@ struct WrenchMix {
   double roll_pitch_scale = 1.0;  // 1 = roll/pitch torque delivered in full
   bool yaw_limited = false;       // yaw torque cut short
   bool thrust_limited = false;    // collective moved to make room for the torques
+  // How far along the yaw-only direction the thrusts were moved, N: the next call's
+  // command is close to this one's, so it is where that call's yaw solve should start.
+  double yaw_lambda = 0.0;
 };
 
 class Mixer {
@@ -85,8 +88,9 @@ class Mixer {
   // Exact inverse of MotorWrench while no motor saturates. When one would, priorities are
   // roll/pitch torque (scaled down only if no collective can hold it), then yaw torque,
   // then collective thrust. Unsaturated wrenches (the common case) take a fast path that
-  // returns the same answer as MixWrenchPrioritised up to rounding.
-  WrenchMix MixWrench(const BodyWrench& desired) const;
+  // returns the same answer as MixWrenchPrioritised up to rounding; its Newton solve for
+  // the yaw starts at yaw_lambda_start (the last call's yaw_lambda saves it steps).
+  WrenchMix MixWrench(const BodyWrench& desired, double yaw_lambda_start = 0.0) const;
   // The full priority solve, never the fast path (MixWrench falls back to it; tests
   // compare the two).
   WrenchMix MixWrenchPrioritised(const BodyWrench& desired) const;
@@ -111,7 +115,7 @@ class Mixer {
   bool RollPitchInFull(const Vec4& d_rp) const;
   // The unsaturated solution with the commanded collective; false when a motor would
   // leave 0..f_max (or the yaw solve does not converge): then the priority solve runs.
-  bool MixUnsaturated(const BodyWrench& desired, const Vec4& d_rp, WrenchMix* out) const;
+  bool MixUnsaturated(const BodyWrench& desired, const Vec4& d_rp, double lambda_start, WrenchMix* out) const;
   // Per-motor thrusts (inside 0..f_max) -> powers, and the yaw torque they give.
   void PowersOf(const Vec4& f, MotorPowers* power, double* yaw_torque) const;
   double SolveYawLambda(const Vec4& d, double thrust, double tau_z, double lo, double hi) const;

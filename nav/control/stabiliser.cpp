@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -14,6 +15,7 @@ namespace {
 
 constexpr double kGravity = 9.80665;   // m/s^2, the thrust model's reference
 constexpr double kMinCosTilt = 0.5;    // tilt compensation stops growing past 60 deg
+constexpr double kNoCap = std::numeric_limits<double>::infinity();
 
 void Require(bool ok, const char* field) { RequireParam(ok, "stabiliser", field); }
 bool Positive(double v) { return PositiveFinite(v); }
@@ -66,6 +68,7 @@ void Stabiliser::Reset() {
   }
   has_yaw_ = false;
   yaw_prev_ = yaw_continuous_ = 0.0;
+  yaw_lambda_ = 0.0;
   debug_ = {};
 }
 
@@ -114,6 +117,7 @@ msgs::MotorCommand Stabiliser::Update(const msgs::NavEstimate& est, const msgs::
     double base = p.hover_power + p.collective_output_scale * collective;
     // Thrust goes with power squared, so 1/cos of thrust is 1/sqrt(cos) of power.
     if (p.tilt_compensation) base /= std::sqrt(cos_tilt);
+    if (cmd.max_thrust_ratio < kNoCap) base = std::min(base, p.hover_power * std::sqrt(cmd.max_thrust_ratio));
     const Eigen::Vector3d s = p.attitude_output_scale * u;
     out.power = mixer_.MixAdditive(base, s.x(), s.y(), s.z());
     debug_.base_power = base;
@@ -123,10 +127,12 @@ msgs::MotorCommand Stabiliser::Update(const msgs::NavEstimate& est, const msgs::
     const double a_z = p.collective_output_scale * collective;
     double thrust = std::max(hover_thrust_n_ * (kGravity + a_z) / kGravity, 0.0);
     if (p.tilt_compensation) thrust /= cos_tilt;
+    thrust = std::min(thrust, cmd.max_thrust_ratio * hover_thrust_n_);
     BodyWrench w;
     w.thrust_n = thrust;
     w.torque_B = p.attitude_output_scale * u;
-    const WrenchMix mix = mixer_.MixWrench(w);
+    const WrenchMix mix = mixer_.MixWrench(w, yaw_lambda_);
+    yaw_lambda_ = mix.yaw_lambda;
     out.power = mix.power;
     debug_.base_power = 0.0;
     debug_.thrust_n = thrust;

@@ -29,7 +29,7 @@ struct StabiliserParams {
   PidParams height_position;  // in: height (height units), out: climb-speed setpoint (speed units)
   PidParams height_speed;     // in: climb speed (speed units), out: vertical-accel setpoint (accel units)
   PidParams height_accel;     // in: vertical accel (accel units), out: collective (see collective_output_scale)
-  double rate_hz = 500.0;     // Update rate, Hz, (0, 10000]; the rig calls Update at this rate, dt = 1/rate_hz
+  double rate_hz = 250.0;     // Update rate, Hz, (0, 10000]; the rig calls Update at this rate, dt = 1/rate_hz
   // Feed-forward base power, 0..1: the power at which the four motors hold the weight.
   // The collective from the acceleration loop is added to it.
   double hover_power = 0.70710678118654752;
@@ -93,6 +93,7 @@ class Stabiliser {
   bool has_yaw_ = false;
   double yaw_prev_ = 0.0;        // rad, wrapped
   double yaw_continuous_ = 0.0;  // rad, unwrapped (so derivative-on-measurement never jumps 2 pi)
+  double yaw_lambda_ = 0.0;      // the mixer's last yaw solution, where its next one starts
   StabiliserDebug debug_;
 };
 

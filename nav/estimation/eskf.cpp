@@ -42,18 +42,6 @@ double YawOf(const Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)); }
 
 double Square(double x) { return x * x; }
 
-// P <- (P + P^T) / 2 in place (the same values as the expression, without a temporary).
-void Symmetrize(Eskf::Covariance* P) {
-  Eskf::Covariance& m = *P;
-  for (int j = 0; j < Eskf::kN; ++j) {
-    for (int i = j + 1; i < Eskf::kN; ++i) {
-      const double v = 0.5 * (m(i, j) + m(j, i));
-      m(i, j) = v;
-      m(j, i) = v;
-    }
-  }
-}
-
 }  // namespace
 
 const char* ToString(UpdateStatus s) {
@@ -277,17 +265,16 @@ UpdateStatus Eskf::Correct(const Eigen::Matrix<double, M, 1>& y, const Eigen::Ma
     if ((H.col(c).array() != 0.0).any()) sel[static_cast<std::size_t>(n_sel++)] = c;
   }
   Eigen::Matrix<double, kN, M> PHt = Eigen::Matrix<double, kN, M>::Zero();
-  Eigen::Matrix<double, M, kN> HP = Eigen::Matrix<double, M, kN>::Zero();
   for (int k = 0; k < n_sel; ++k) {
     const int c = sel[static_cast<std::size_t>(k)];
     PHt.noalias() += P_.col(c).lazyProduct(H.col(c).transpose());
-    HP.noalias() += H.col(c).lazyProduct(P_.row(c));
   }
   Eigen::Matrix<double, M, M> S = R;
   for (int k = 0; k < n_sel; ++k) {
     const int c = sel[static_cast<std::size_t>(k)];
     S.noalias() += H.col(c).lazyProduct(PHt.row(c));
   }
+  S = (0.5 * (S + S.transpose())).eval();
   const Eigen::LLT<Eigen::Matrix<double, M, M>> llt(S);
   if (llt.info() != Eigen::Success) return UpdateStatus::kSkipped;
   const double d2 = y.dot(llt.solve(y));
@@ -315,19 +302,21 @@ UpdateStatus Eskf::Correct(const Eigen::Matrix<double, M, 1>& y, const Eigen::Ma
     }
   }
   const StateVector dx = K * y;
-  // Joseph form, P <- (I - K H) P (I - K H)^T + K R K^T: symmetric positive definite
-  // whatever the rounding of K, and right for any gain (the heading-only one above). The
-  // products with I - K H are multiplied out so that no 18x18 matrix product is formed:
-  // W = P - K (H P), then W (I - K H)^T = W - (W H^T) K^T.
-  P_.noalias() -= K.lazyProduct(HP);
-  Eigen::Matrix<double, kN, M> WHt = Eigen::Matrix<double, kN, M>::Zero();
-  for (int k = 0; k < n_sel; ++k) {
-    const int c = sel[static_cast<std::size_t>(k)];
-    WHt.noalias() += P_.col(c).lazyProduct(H.col(c).transpose());
+  // Joseph form, P <- (I - K H) P (I - K H)^T + K R K^T, right for any gain (the
+  // heading-only one above). Multiplied out with PHt = P H^T and S = H P H^T + R it is
+  // P - K PHt^T - PHt K^T + K S K^T = P + C K^T - K PHt^T with C = K S - PHt. C vanishes
+  // for the optimal gain, so an error in K changes P only to second order, as the
+  // factored form does. One pass over the lower triangle, mirrored: P stays exactly
+  // symmetric, and no 18x18 product is formed.
+  const Eigen::Matrix<double, kN, M> C = K.lazyProduct(S) - PHt;
+  for (int j = 0; j < kN; ++j) {
+    for (int i = j; i < kN; ++i) {
+      double v = P_(i, j);
+      for (int m = 0; m < M; ++m) v += C(i, m) * K(j, m) - K(i, m) * PHt(j, m);
+      P_(i, j) = v;
+      P_(j, i) = v;
+    }
   }
-  P_.noalias() -= WHt.lazyProduct(K.transpose());
-  const Eigen::Matrix<double, kN, M> KR = K.lazyProduct(R);
-  P_.noalias() += KR.lazyProduct(K.transpose());
   Inject(dx);
   return UpdateStatus::kAccepted;
 }
@@ -351,7 +340,15 @@ void Eskf::Inject(const StateVector& dx) {
   P_.middleRows<3>(kTheta) = rows;
   const Eigen::Matrix<double, kN, 3> cols = P_.middleCols<3>(kTheta).lazyProduct(G.transpose());
   P_.middleCols<3>(kTheta) = cols;
-  Symmetrize(&P_);
+  // Outside the theta block the two products are the same sums in the same order (P was
+  // exactly symmetric), so only that block needs averaging.
+  for (int j = 0; j < 3; ++j) {
+    for (int i = j + 1; i < 3; ++i) {
+      const double v = 0.5 * (P_(kTheta + i, kTheta + j) + P_(kTheta + j, kTheta + i));
+      P_(kTheta + i, kTheta + j) = v;
+      P_(kTheta + j, kTheta + i) = v;
+    }
+  }
   history_.Shift(dp, dv, (q_ * q_old.conjugate()).normalized());
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace boomerang::nav {
 
@@ -48,6 +49,7 @@ void Mission::StartDescent(const msgs::NavEstimate& est, msgs::TimeNs t, std::st
   out_.destination_W.z() = -params_.touchdown_height_m;
   out_.height_setpoint_m = std::min(out_.height_setpoint_m, est.p_WB.z());
   touchdown_since_ = -1;
+  ground_contact_since_ = -1;
   Transition(NavState::kDescend, t, std::move(reason));
 }
 
@@ -176,10 +178,20 @@ const MissionOutput& Mission::Update(const msgs::NavEstimate& est, const LinkSta
       const bool low = est.p_WB.z() < params_.touchdown_height_m && out_.height_setpoint_m <= 0.0;
       const bool ramp_done = out_.height_setpoint_m <= out_.destination_W.z();
       const bool held_up = ramp_done && out_.height_setpoint_m < est.p_WB.z() - params_.touchdown_setpoint_gap_m;
-      if (slow && link.low_thrust && (low || held_up)) {
+      const bool ground_contact = slow && (low || held_up);
+      if (ground_contact) {
+        if (ground_contact_since_ < 0) ground_contact_since_ = t;
+        const double ramp = msgs::ToSeconds(t - ground_contact_since_) / params_.touchdown_thrust_ramp_s;
+        out_.max_thrust_ratio = std::max(0.0, 1.0 - ramp);
+      } else {
+        ground_contact_since_ = -1;
+        out_.max_thrust_ratio = std::numeric_limits<double>::infinity();
+      }
+      if (ground_contact && link.low_thrust) {
         if (touchdown_since_ < 0) touchdown_since_ = t;
         if (msgs::ToSeconds(t - touchdown_since_) >= params_.touchdown_confirm_s) {
           out_.motors_enabled = false;
+          out_.max_thrust_ratio = std::numeric_limits<double>::infinity();
           Transition(NavState::kLanded, t, "touchdown: motors off");
         }
       } else {

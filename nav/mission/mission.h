@@ -2,6 +2,7 @@
 // The mission state machine (PX4 "navigator" style): pure logic over the estimate and
 // link state. Every mode change is recorded as an event with its reason.
 #include <Eigen/Core>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,8 @@ struct LinkState {
 struct MissionOutput {
   Eigen::Vector3d destination_W = Eigen::Vector3d::Zero();  // horizontal target; z = final height
   double height_setpoint_m = 0.0;                           // ramped height sent to the stabiliser
+  // Cap on the collective thrust over the hover thrust (the ground-contact ramp); +inf: none.
+  double max_thrust_ratio = std::numeric_limits<double>::infinity();
   bool motors_enabled = false;
   msgs::NavState state = msgs::NavState::kIdle;
 };
@@ -74,6 +77,7 @@ class Mission {
   msgs::TimeNs reached_t_ = -1;        // when the current target was first reached, -1 = not yet
   msgs::TimeNs links_lost_since_ = -1;
   msgs::TimeNs touchdown_since_ = -1;
+  msgs::TimeNs ground_contact_since_ = -1;
   msgs::TimeNs hold_since_ = 0;
   bool jammed_ = false;
   // The way home, nearest first: the outbound waypoints passed, reversed (retrace).

@@ -46,6 +46,13 @@ struct MissionParams {
   // Also landed: the height setpoint this far below the estimate while the vehicle no
   // longer descends (the ground holds it up, whatever the barometer says), m, > 0.
   double touchdown_setpoint_gap_m = 1.0;
+  // On ground contact (slower than touchdown_speed_mps where the ground would stop the
+  // vehicle: at the ground, or held up that far above the setpoint) the collective's cap
+  // falls from the hover thrust to zero over this long, s, > 0. So a slow height loop
+  // (the paper's) cannot keep the vehicle skating over the ground at hover thrust
+  // (PX4 cuts the thrust at ground contact); in the air the descent it starts ends
+  // the contact, and the cap goes.
+  double touchdown_thrust_ramp_s = 1.0;
   double max_mission_s = 600.0;            // the nav aborts (lands in place) past this, s
 };
 

@@ -172,6 +172,7 @@ void BindMission(ConfigNode& n, nav::MissionParams& p) {
   n.Get("touchdown_speed_mps", p.touchdown_speed_mps, Range::Positive());
   n.Get("touchdown_confirm_s", p.touchdown_confirm_s, Range::NonNegative());
   n.Get("touchdown_setpoint_gap_m", p.touchdown_setpoint_gap_m, Range::Positive());
+  n.Get("touchdown_thrust_ramp_s", p.touchdown_thrust_ramp_s, Range::Positive());
   n.Get("max_mission_s", p.max_mission_s, Range::Positive());
   n.Finish();
 }

@@ -2,6 +2,7 @@
 // Control messages between the nav layers and the motors.
 #include <Eigen/Core>
 #include <array>
+#include <limits>
 
 #include "rig/msgs/time.h"
 
@@ -24,6 +25,9 @@ struct AttitudeHeightCommand {
   double pitch = 0.0;
   double yaw = 0.0;
   double height_m = 0.0;
+  // Cap on the collective thrust over the hover thrust; +inf: none (the mission's
+  // ground-contact ramp while landing).
+  double max_thrust_ratio = std::numeric_limits<double>::infinity();
 };
 
 // A stamped 3-vector: /drone/rotation (roll, pitch, yaw in rad),

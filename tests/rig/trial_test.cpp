@@ -69,6 +69,23 @@ TEST_CASE("Hover holds altitude and position with the tuned gains", "[trial][fli
   }
 }
 
+TEST_CASE("The paper gains fly the hover stably and land", "[trial][flight]") {
+  // The paper's loops are slow (about 25 s to climb the 10 m), so the flight gets 200 s
+  // to finish the hold and the landing. A height loop this slow kept the motors near
+  // hover thrust on the ground until the landing capped the thrust on ground contact:
+  // the wind then pushed the vehicle across the field until the time ran out.
+  const auto s = rig::LoadScenario(ScenarioPath("hover"), {"control.profile=paper", "duration_s=200"});
+  for (std::uint64_t seed : {1, 2, 3}) {
+    INFO("seed " << seed);
+    const auto r = rig::Trial(s, seed).Run();
+    // Landed: no crash, no timeout. The paper gains do not hold +-1 m through the whole
+    // hold on every seed (docs/control.md), but they never run away.
+    REQUIRE(r.outcome == "landed");
+    CHECK(r.metrics.at("max_height_m").get<double>() <= 12.0);
+    CHECK(r.home_error_m <= 3.0);
+  }
+}
+
 TEST_CASE("The point-to-point step reaches the target without overshoot", "[trial][flight]") {
   // The destination lives in the nav's GPS frame, so whether the true vehicle ends within
   // 1 m depends on how far the GPS error wandered since take-off (about 1-2 m over the

@@ -210,6 +210,36 @@ TEST_CASE("Fast path equals the full priority solve on unsaturated wrenches", "[
   }
 }
 
+TEST_CASE("The yaw solve started at the last call's root gives the same mix", "[mixer]") {
+  // The stabiliser hands each call the previous one's yaw_lambda; a start anywhere,
+  // even outside the feasible range or not a number, must not change the answer.
+  const MixerParams p = Params(TorqueModel::kLinear);
+  const Mixer m(p);
+  const double f_max = m.MaxMotorThrust();
+  double last = 0.0;
+  for (int n = 0; n < 200; ++n) {
+    // A slowly turning command, as from one control step to the next.
+    const double s = 0.05 * n;
+    const BodyWrench want{13.5 + 2.0 * std::sin(s), Eigen::Vector3d(0.2 * std::cos(s), -0.15 * std::sin(s),
+                                                                     0.03 * std::sin(0.7 * s))};
+    const WrenchMix cold = m.MixWrench(want);
+    INFO("step " << n);
+    REQUIRE_FALSE(cold.yaw_limited);
+    for (double start : {last, cold.yaw_lambda, -4.0 * f_max, 4.0 * f_max, std::nan("")}) {
+      const WrenchMix warm = m.MixWrench(want, start);
+      INFO("start " << start);
+      REQUIRE_FALSE(warm.yaw_limited);
+      REQUIRE_THAT(warm.yaw_lambda, WithinAbs(cold.yaw_lambda, 1e-9));
+      for (int i = 0; i < boomerang::msgs::kMotorCount; ++i) {
+        REQUIRE_THAT(warm.power[i], WithinAbs(cold.power[i], 1e-12));
+      }
+    }
+    // The priority solve reports the same yaw direction thrust.
+    REQUIRE_THAT(m.MixWrenchPrioritised(want).yaw_lambda, WithinAbs(cold.yaw_lambda, 1e-9));
+    last = cold.yaw_lambda;
+  }
+}
+
 TEST_CASE("Saturated wrenches still get the priority solve", "[mixer]") {
   for (TorqueModel model : {TorqueModel::kLinear, TorqueModel::kQuadratic}) {
     const Mixer m(Params(model));

@@ -130,6 +130,28 @@ TEST_CASE("Tilt compensation raises the collective by 1/cos(tilt)", "[stabiliser
   REQUIRE_THAT(stab.debug().thrust_n, WithinAbs(stab.mixer().UniformThrust(p.hover_power) / std::cos(20.0 * kDeg), 1e-9));
 }
 
+TEST_CASE("The command's thrust cap limits the collective of both mixers", "[stabiliser]") {
+  for (const GainProfile& g : {TunedGains(), PaperGains()}) {
+    INFO("profile " << g.name);
+    const StabiliserParams& p = g.stabiliser;
+    Stabiliser free_(p), capped(p);
+    const double hover_thrust = capped.mixer().UniformThrust(p.hover_power);
+    msgs::AttitudeHeightCommand cmd;
+    cmd.height_m = 5.0;  // far above: the height loop asks for more than hover thrust
+    msgs::MotorCommand uncapped_out, capped_out;
+    for (int i = 0; i < 20; ++i) {
+      uncapped_out = free_.Update(Level(), cmd, 0);
+      msgs::AttitudeHeightCommand c = cmd;
+      c.max_thrust_ratio = 0.3;
+      capped_out = capped.Update(Level(), c, 0);
+    }
+    const BodyWrench want_free = MotorWrench(p.mixer, uncapped_out.power);
+    const BodyWrench got = MotorWrench(p.mixer, capped_out.power);
+    CHECK(want_free.thrust_n > hover_thrust);
+    CHECK_THAT(got.thrust_n, WithinAbs(0.3 * hover_thrust, 1e-6 * hover_thrust));
+  }
+}
+
 TEST_CASE("Reset returns the stabiliser to its fresh state", "[stabiliser]") {
   const StabiliserParams p = TunedGains().stabiliser;
   Stabiliser used(p);

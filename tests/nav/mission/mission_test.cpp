@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <limits>
 #include <utility>
 
 using namespace boomerang;
@@ -146,6 +147,54 @@ TEST_CASE("Touchdown needs low thrust, and a barometer that reads high on the gr
   }
   CHECK(m.state() == NavState::kDescend);
   CHECK(m.output().motors_enabled);
+}
+
+TEST_CASE("On ground contact the thrust cap falls to zero, so a slow height loop still lands", "[mission]") {
+  constexpr double kNoCap = std::numeric_limits<double>::infinity();
+  nav::MissionParams p;
+  p.takeoff_height_m = 10;
+  p.home_hold_s = 0;
+  p.touchdown_thrust_ramp_s = 1.0;
+  nav::Mission m(p);
+  m.Start(0);
+  FakeVehicle v;
+  msgs::TimeNs t = 0, contact_t = -1;
+  double cap_half_s = -1.0;  // time from contact until the cap fell below half the hover thrust
+  bool capped_in_air = false;
+  for (int i = 0; i < 20000 && m.state() != NavState::kLanded; ++i) {
+    t += kDtNs;
+    // A height loop that never gives up thrust on its own: the motors give the cap or
+    // the hover thrust, whichever is less.
+    const bool low_thrust = std::min(1.0, m.output().max_thrust_ratio) < 0.5;
+    const nav::MissionOutput& out = m.Update(v.est, {true, true, low_thrust, false}, t, kDt);
+    if (out.max_thrust_ratio != kNoCap && !v.on_ground()) capped_in_air = true;
+    if (out.max_thrust_ratio != kNoCap && contact_t < 0) contact_t = t;
+    if (out.max_thrust_ratio < 0.5 && cap_half_s < 0) cap_half_s = msgs::ToSeconds(t - contact_t);
+    v.Follow(out, 10.0);
+  }
+  REQUIRE(m.state() == NavState::kLanded);
+  CHECK_FALSE(capped_in_air);
+  REQUIRE(contact_t > 0);
+  CHECK(cap_half_s == Approx(0.5).margin(kDt + 1e-9));
+  // Half the ramp to low thrust, then the detector's 0.5 s.
+  CHECK(msgs::ToSeconds(t - contact_t) == Approx(1.0).margin(2 * kDt + 1e-9));
+  CHECK(m.output().max_thrust_ratio == kNoCap);
+  CHECK_FALSE(m.output().motors_enabled);
+
+  // In the air, the descent that a cut of thrust starts ends the contact: the cap goes.
+  nav::Mission air(p);
+  air.Start(0);
+  FakeVehicle w;
+  t = 0;
+  for (int i = 0; i < 20000 && air.output().max_thrust_ratio == kNoCap; ++i) {
+    t += kDtNs;
+    w.Follow(air.Update(w.est, {true, true, false, false}, t, kDt), 10.0);
+  }
+  REQUIRE(air.output().max_thrust_ratio <= 1.0);
+  w.est.v_WB.z() = -2.0 * p.touchdown_speed_mps;  // falling
+  air.Update(w.est, {true, true, false, false}, t + kDtNs, kDt);
+  CHECK(air.output().max_thrust_ratio == kNoCap);
+  CHECK(air.state() == NavState::kDescend);
 }
 
 TEST_CASE("Jamming is confirmed only after both links are lost for jam_confirm_s", "[mission]") {
