@@ -71,7 +71,8 @@ class Stabiliser {
   explicit Stabiliser(const StabiliserParams& params);
 
   // One control step. Uses only the estimate's q_WB, w_WB_B, p_WB.z (height), v_WB.z and
-  // a_WB.z. The command's roll/pitch/yaw are ZYX Euler angles (rad), height_m in m.
+  // a_WB.z. The command's roll/pitch/yaw are ZYX Euler angles (rad), height_m in m;
+  // max_thrust_ratio caps the collective at that fraction of the hover thrust.
   msgs::MotorCommand Update(const msgs::NavEstimate& est, const msgs::AttitudeHeightCommand& cmd,
                             msgs::TimeNs t);
 
