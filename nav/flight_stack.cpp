@@ -80,8 +80,13 @@ void FlightStack::RunAutopilot(msgs::TimeNs t) {
   control_ = autopilot_.Update(estimate_, t);
   control_.height_m = out.height_setpoint_m;  // the ramped height, straight to the stabiliser
   control_.max_thrust_ratio = out.max_thrust_ratio;
-  if (out.state == msgs::NavState::kTakeoff && estimate_.p_WB.z() < params_.liftoff_height_m) {
-    // Still on (or just above) the ground: climb level, with nothing winding up.
+  control_.maybe_landed = out.maybe_landed;
+  const bool lifting_off = out.state == msgs::NavState::kTakeoff && estimate_.p_WB.z() < params_.liftoff_height_m;
+  if (lifting_off || out.maybe_landed) {
+    // Still on (or just above) the ground, or back on it: level, with nothing winding up.
+    // On the ground the ground holds the attitude; a lean kept from the air (into the
+    // wind) or asked for by an estimate drifting without aiding would only make the
+    // motors fight it, tipping the vehicle onto two legs.
     autopilot_.Reset();
     control_.roll = 0.0;
     control_.pitch = 0.0;

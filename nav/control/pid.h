@@ -95,7 +95,7 @@ class Pid {
   double output_ = 0.0;
 };
 
-// Inline: the stabiliser runs nine of these 500 times a second; inlined, the compiler
+// Inline: the stabiliser runs nine of these 250 times a second; inlined, the compiler
 // interleaves the independent loops instead of calling them one after the other.
 inline double Pid::Update(double error, double dt) { return Step(error, error, dt); }
 

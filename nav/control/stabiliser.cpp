@@ -78,6 +78,11 @@ msgs::MotorCommand Stabiliser::Update(const msgs::NavEstimate& est, const msgs::
   const double dt = dt_;
   const EulerTilt attitude = ToEulerZyxAndCosTilt(est.q_WB);
   const EulerZyx& att = attitude.euler;
+  // On the ground the attitude errors are the ground's doing: integrating them would
+  // leave a torque the ground answers and the motors keep fighting.
+  for (Pid* pid : {&roll_angle_, &roll_rate_, &pitch_angle_, &pitch_rate_, &yaw_angle_, &yaw_rate_}) {
+    pid->HoldIntegral(cmd.maybe_landed);
+  }
 
   // Angle loops -> rate setpoints (rate-loop units).
   const double as = p.angle_scale;
@@ -117,8 +122,16 @@ msgs::MotorCommand Stabiliser::Update(const msgs::NavEstimate& est, const msgs::
     double base = p.hover_power + p.collective_output_scale * collective;
     // Thrust goes with power squared, so 1/cos of thrust is 1/sqrt(cos) of power.
     if (p.tilt_compensation) base /= std::sqrt(cos_tilt);
-    if (cmd.max_thrust_ratio < kNoCap) base = std::min(base, p.hover_power * std::sqrt(cmd.max_thrust_ratio));
-    const Eigen::Vector3d s = p.attitude_output_scale * u;
+    // The cap scales the whole wrench: below the hover thrust the torques fall with it.
+    // Thrust goes with power squared, torque with base times differential power, so
+    // both the base and the differential scale by the root of the cap.
+    double attitude_scale = p.attitude_output_scale;
+    if (cmd.max_thrust_ratio < kNoCap) {
+      const double root = std::sqrt(cmd.max_thrust_ratio);
+      base = std::min(base, p.hover_power * root);
+      attitude_scale *= std::min(1.0, root);
+    }
+    const Eigen::Vector3d s = attitude_scale * u;
     out.power = mixer_.MixAdditive(base, s.x(), s.y(), s.z());
     debug_.base_power = base;
     debug_.thrust_n = 0.0;
@@ -130,7 +143,10 @@ msgs::MotorCommand Stabiliser::Update(const msgs::NavEstimate& est, const msgs::
     thrust = std::min(thrust, cmd.max_thrust_ratio * hover_thrust_n_);
     BodyWrench w;
     w.thrust_n = thrust;
-    w.torque_B = p.attitude_output_scale * u;
+    // The cap scales the whole wrench: below the hover thrust the torques fall with it,
+    // or the mixer, which serves roll and pitch torque before the collective, would keep
+    // two motors spinning against the ground.
+    w.torque_B = (p.attitude_output_scale * std::min(1.0, cmd.max_thrust_ratio)) * u;
     const WrenchMix mix = mixer_.MixWrench(w, yaw_lambda_);
     yaw_lambda_ = mix.yaw_lambda;
     out.power = mix.power;

@@ -72,7 +72,8 @@ class Stabiliser {
 
   // One control step. Uses only the estimate's q_WB, w_WB_B, p_WB.z (height), v_WB.z and
   // a_WB.z. The command's roll/pitch/yaw are ZYX Euler angles (rad), height_m in m;
-  // max_thrust_ratio caps the collective at that fraction of the hover thrust.
+  // max_thrust_ratio caps the collective at that fraction of the hover thrust, and,
+  // below 1, scales the torques by it too; maybe_landed holds the attitude integrals.
   msgs::MotorCommand Update(const msgs::NavEstimate& est, const msgs::AttitudeHeightCommand& cmd,
                             msgs::TimeNs t);
 

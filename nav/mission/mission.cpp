@@ -187,11 +187,13 @@ const MissionOutput& Mission::Update(const msgs::NavEstimate& est, const LinkSta
         ground_contact_since_ = -1;
         out_.max_thrust_ratio = std::numeric_limits<double>::infinity();
       }
-      if (ground_contact && link.low_thrust) {
+      out_.maybe_landed = ground_contact && link.low_thrust;
+      if (out_.maybe_landed) {
         if (touchdown_since_ < 0) touchdown_since_ = t;
         if (msgs::ToSeconds(t - touchdown_since_) >= params_.touchdown_confirm_s) {
           out_.motors_enabled = false;
           out_.max_thrust_ratio = std::numeric_limits<double>::infinity();
+          out_.maybe_landed = false;
           Transition(NavState::kLanded, t, "touchdown: motors off");
         }
       } else {

@@ -36,6 +36,10 @@ struct MissionOutput {
   double height_setpoint_m = 0.0;                           // ramped height sent to the stabiliser
   // Cap on the collective thrust over the hover thrust (the ground-contact ramp); +inf: none.
   double max_thrust_ratio = std::numeric_limits<double>::infinity();
+  // PX4's "maybe landed": ground contact with less than half the hover thrust. In the air
+  // so little thrust would make the vehicle fall, so the ground holds it: fly level and
+  // let nothing wind up until the touchdown is confirmed.
+  bool maybe_landed = false;
   bool motors_enabled = false;
   msgs::NavState state = msgs::NavState::kIdle;
 };

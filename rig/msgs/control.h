@@ -28,6 +28,9 @@ struct AttitudeHeightCommand {
   // Cap on the collective thrust over the hover thrust; +inf: none (the mission's
   // ground-contact ramp while landing).
   double max_thrust_ratio = std::numeric_limits<double>::infinity();
+  // The vehicle may have landed (the mission's touchdown test holds, not yet confirmed):
+  // the attitude loops hold their integrals, as PX4 freezes its rate integrators then.
+  bool maybe_landed = false;
 };
 
 // A stamped 3-vector: /drone/rotation (roll, pitch, yaw in rad),

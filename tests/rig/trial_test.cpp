@@ -1,6 +1,8 @@
 #include "rig/trial.h"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -84,6 +86,34 @@ TEST_CASE("The paper gains fly the hover stably and land", "[trial][flight]") {
     CHECK(r.metrics.at("max_height_m").get<double>() <= 12.0);
     CHECK(r.home_error_m <= 3.0);
   }
+}
+
+TEST_CASE("In a 9 m/s wind the hover lands level within 1.5 s of touchdown", "[trial][flight]") {
+  // The vehicle comes down leaning 13 deg into the wind. Before the landing levelled the
+  // attitude setpoint and held the attitude integrals at ground contact, the loops kept
+  // asking for that lean on the ground: the vehicle stood tipped on two legs, one motor
+  // stopped and three near hover, and was never declared landed (the 90 s ran out).
+  const auto s = rig::LoadScenario(ScenarioPath("hover"), {"environment.wind.speed_mps=9", "duration_s=90"});
+  const auto r = rig::Trial(s, 1).Run();
+  REQUIRE(r.outcome == "landed");
+  double descend_t = -1.0, landed_t = -1.0;
+  for (const nav::MissionEvent& e : r.events) {
+    if (e.to == msgs::NavState::kDescend) descend_t = msgs::ToSeconds(e.t);
+    if (e.to == msgs::NavState::kLanded) landed_t = msgs::ToSeconds(e.t);
+  }
+  REQUIRE(descend_t > 0.0);
+  // Touchdown: the first recorded row of the descent at rest on the ground.
+  const double rest_z = r.trajectory.front().z;
+  double touchdown_t = -1.0, max_tilt_on_ground = 0.0;
+  for (const rig::TrajectoryRow& row : r.trajectory) {
+    if (row.t <= descend_t) continue;
+    if (touchdown_t < 0.0 && row.z < rest_z + 0.01 && std::abs(row.vz) < 0.05) touchdown_t = row.t;
+    if (touchdown_t >= 0.0) max_tilt_on_ground = std::max({max_tilt_on_ground, std::abs(row.roll), std::abs(row.pitch)});
+  }
+  REQUIRE(touchdown_t > 0.0);
+  CHECK(landed_t - touchdown_t <= 1.5);
+  CHECK(max_tilt_on_ground < 0.02);  // rad: standing on its four legs
+  CHECK(r.home_error_m <= 3.0);
 }
 
 TEST_CASE("The point-to-point step reaches the target without overshoot", "[trial][flight]") {

@@ -152,6 +152,48 @@ TEST_CASE("The command's thrust cap limits the collective of both mixers", "[sta
   }
 }
 
+TEST_CASE("Below the hover thrust the cap scales the torques too and a zero cap stops every motor", "[stabiliser]") {
+  for (const GainProfile& g : {TunedGains(), PaperGains()}) {
+    INFO("profile " << g.name);
+    const StabiliserParams& p = g.stabiliser;
+    msgs::AttitudeHeightCommand cmd;
+    cmd.roll = 10.0 * kDeg;  // the estimate is level: a large roll error, as on the ground
+    auto wrench_at = [&](double cap) {
+      Stabiliser stab(p);
+      msgs::AttitudeHeightCommand c = cmd;
+      c.max_thrust_ratio = cap;
+      return MotorWrench(p.mixer, stab.Update(Level(), c, 0).power);
+    };
+    const BodyWrench full = wrench_at(1.0);
+    const BodyWrench quarter = wrench_at(0.25);
+    REQUIRE(std::abs(full.torque_B.x()) > 1e-6);  // N m; the paper gains give ~5e-4 in one step
+    CHECK_THAT(quarter.torque_B.x(), WithinAbs(0.25 * full.torque_B.x(), 1e-6 * std::abs(full.torque_B.x())));
+    // The mixer serves roll torque before the collective: without the torque scaling a
+    // zero cap left two motors spinning.
+    Stabiliser stab(p);
+    msgs::AttitudeHeightCommand zero = cmd;
+    zero.max_thrust_ratio = 0.0;
+    for (double power : stab.Update(Level(), zero, 0).power) CHECK(power == 0.0);
+  }
+}
+
+TEST_CASE("Once maybe landed the attitude loops hold their integrals", "[stabiliser]") {
+  const StabiliserParams p = TunedGains().stabiliser;
+  REQUIRE(p.roll_rate.ki > 0.0);
+  msgs::AttitudeHeightCommand cmd;
+  cmd.roll = 5.0 * kDeg;  // a lean the ground does not let the vehicle take
+  auto roll_output_after = [&](bool maybe_landed, int steps) {
+    Stabiliser stab(p);
+    msgs::AttitudeHeightCommand c = cmd;
+    c.maybe_landed = maybe_landed;
+    for (int i = 0; i < steps; ++i) stab.Update(Level(), c, 0);
+    return stab.debug().attitude_output.x();
+  };
+  // In the air the constant error integrates; on the ground the output stays put.
+  CHECK(roll_output_after(false, 250) > roll_output_after(false, 2) + 1e-3);
+  CHECK(roll_output_after(true, 250) == roll_output_after(true, 2));
+}
+
 TEST_CASE("Reset returns the stabiliser to its fresh state", "[stabiliser]") {
   const StabiliserParams p = TunedGains().stabiliser;
   Stabiliser used(p);

@@ -161,6 +161,8 @@ TEST_CASE("On ground contact the thrust cap falls to zero, so a slow height loop
   msgs::TimeNs t = 0, contact_t = -1;
   double cap_half_s = -1.0;  // time from contact until the cap fell below half the hover thrust
   bool capped_in_air = false;
+  double maybe_landed_s = -1.0;  // time from contact until the mission first said maybe landed
+  bool maybe_landed_in_air = false;
   for (int i = 0; i < 20000 && m.state() != NavState::kLanded; ++i) {
     t += kDtNs;
     // A height loop that never gives up thrust on its own: the motors give the cap or
@@ -169,16 +171,22 @@ TEST_CASE("On ground contact the thrust cap falls to zero, so a slow height loop
     const nav::MissionOutput& out = m.Update(v.est, {true, true, low_thrust, false}, t, kDt);
     if (out.max_thrust_ratio != kNoCap && !v.on_ground()) capped_in_air = true;
     if (out.max_thrust_ratio != kNoCap && contact_t < 0) contact_t = t;
+    if (out.maybe_landed && !v.on_ground()) maybe_landed_in_air = true;
+    if (out.maybe_landed && maybe_landed_s < 0) maybe_landed_s = msgs::ToSeconds(t - contact_t);
     if (out.max_thrust_ratio < 0.5 && cap_half_s < 0) cap_half_s = msgs::ToSeconds(t - contact_t);
     v.Follow(out, 10.0);
   }
   REQUIRE(m.state() == NavState::kLanded);
   CHECK_FALSE(capped_in_air);
+  CHECK_FALSE(maybe_landed_in_air);
   REQUIRE(contact_t > 0);
   CHECK(cap_half_s == Approx(0.5).margin(kDt + 1e-9));
+  // Maybe landed once the thrust is low: the step after the cap fell below half.
+  CHECK(maybe_landed_s == Approx(0.5 + kDt).margin(kDt + 1e-9));
   // Half the ramp to low thrust, then the detector's 0.5 s.
   CHECK(msgs::ToSeconds(t - contact_t) == Approx(1.0).margin(2 * kDt + 1e-9));
   CHECK(m.output().max_thrust_ratio == kNoCap);
+  CHECK_FALSE(m.output().maybe_landed);
   CHECK_FALSE(m.output().motors_enabled);
 
   // In the air, the descent that a cut of thrust starts ends the contact: the cap goes.
@@ -191,6 +199,7 @@ TEST_CASE("On ground contact the thrust cap falls to zero, so a slow height loop
     w.Follow(air.Update(w.est, {true, true, false, false}, t, kDt), 10.0);
   }
   REQUIRE(air.output().max_thrust_ratio <= 1.0);
+  CHECK_FALSE(air.output().maybe_landed);  // the thrust is not low: nothing says ground yet
   w.est.v_WB.z() = -2.0 * p.touchdown_speed_mps;  // falling
   air.Update(w.est, {true, true, false, false}, t + kDtNs, kDt);
   CHECK(air.output().max_thrust_ratio == kNoCap);
