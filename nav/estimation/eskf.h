@@ -42,7 +42,7 @@ struct EskfParams {
                                                   // ties tilt to the accel bias with this sigma (see docs)
 
   // --- Environment.
-  double gravity_mps2 = 9.80665;                  // (9, 10.5): magnitude; W is ENU, gravity is -z
+  double gravity_mps2 = 9.80665;                  // > 0: magnitude; W is ENU, gravity is -z
   // Earth's field direction where the vehicle flies (the rig hands it over from the scenario).
   double mag_declination_rad = 0.0;               // [-pi, pi]: magnetic north east of true north, positive east
   double mag_inclination_rad = 0.0;               // [-pi/2, pi/2]: dip below the horizontal, positive down
@@ -139,6 +139,11 @@ struct EskfCounters {
   std::int64_t zero_velocity_updates = 0;
   std::int64_t too_old = 0;  // measurements skipped for age
 };
+
+// Throws std::invalid_argument "eskf.<field> is out of range" for a field outside the
+// range its comment gives. The YAML binding checks first and names the file and line;
+// this guards params built in code.
+void ValidateEskfParams(const EskfParams& p);
 
 class Eskf {
  public:

@@ -6,22 +6,29 @@
 
 namespace boomerang::nav {
 
-Undistorter::Undistorter(const CameraIntrinsics& intrinsics, const UndistorterParams& params)
-    : intrinsics_(intrinsics), params_(params), new_camera_matrix_(intrinsics.camera_matrix) {
+cv::Matx33d UndistortedCameraMatrix(const CameraIntrinsics& intrinsics, const UndistorterParams& params) {
   const cv::Size size = intrinsics.image_size;
   if (size.width <= 0 || size.height <= 0) throw std::invalid_argument("Undistorter: image size of 0");
   if (params.alpha > 1.0) throw std::invalid_argument("UndistorterParams.alpha must be < 0 or in [0, 1]");
   if (params.border_grey < 0 || params.border_grey > 255) {
     throw std::invalid_argument("UndistorterParams.border_grey must be in [0, 255]");
   }
-  const cv::Mat k(intrinsics.camera_matrix), d(intrinsics.distortion);
+  cv::Matx33d m = intrinsics.camera_matrix;
   if (params.alpha >= 0.0) {
+    const cv::Mat k(intrinsics.camera_matrix), d(intrinsics.distortion);
     const cv::Mat n = cv::getOptimalNewCameraMatrix(k, d, size, params.alpha, size);
     for (int r = 0; r < 3; ++r) {
-      for (int c = 0; c < 3; ++c) new_camera_matrix_(r, c) = n.at<double>(r, c);
+      for (int c = 0; c < 3; ++c) m(r, c) = n.at<double>(r, c);
     }
   }
-  cv::initUndistortRectifyMap(k, d, cv::Mat(), cv::Mat(new_camera_matrix_), size, CV_16SC2, map1_, map2_);
+  return m;
+}
+
+Undistorter::Undistorter(const CameraIntrinsics& intrinsics, const UndistorterParams& params)
+    : intrinsics_(intrinsics), params_(params), new_camera_matrix_(UndistortedCameraMatrix(intrinsics, params)) {
+  const cv::Mat k(intrinsics.camera_matrix), d(intrinsics.distortion);
+  cv::initUndistortRectifyMap(k, d, cv::Mat(), cv::Mat(new_camera_matrix_), intrinsics.image_size, CV_16SC2, map1_,
+                              map2_);
 }
 
 void Undistorter::Undistort(const msgs::Image& in, msgs::Image& out) const {

@@ -19,6 +19,11 @@ struct UndistorterParams {
   int border_grey = 0;
 };
 
+// The camera matrix of the undistorted frame `params` ask for (see alpha). Throws
+// std::invalid_argument for params out of range or an image size of 0. Undistorter uses
+// it; so does a keypoint-only front end, which needs no remap maps.
+cv::Matx33d UndistortedCameraMatrix(const CameraIntrinsics& intrinsics, const UndistorterParams& params);
+
 class Undistorter {
  public:
   // Throws std::invalid_argument for params out of range or an image size of 0.

@@ -27,11 +27,15 @@ const VisionFrontendParams& Checked(const VisionFrontendParams& p) {
 
 VisionFrontend::VisionFrontend(const CameraIntrinsics& intrinsics, const VisionFrontendParams& params)
     : params_(Checked(params)),
-      undistorter_(intrinsics, params.undistort),
-      undistorted_(Pinhole(intrinsics, undistorter_.new_camera_matrix())),
+      undistorted_(Pinhole(intrinsics, UndistortedCameraMatrix(intrinsics, params.undistort))),
       projector_(undistorted_, params.projection),
-      detector_(params.detector),
-      keypoint_undistorter_(intrinsics, undistorter_.new_camera_matrix(), FeatureDetector::kBorderPx) {
+      detector_(params.detector) {
+  // Only what the mode uses: the remap maps (2 MB at 640x480) or the detection mask.
+  if (params_.undistort_mode == UndistortMode::kFrame) {
+    undistorter_.emplace(intrinsics, params.undistort);
+  } else {
+    keypoint_undistorter_.emplace(intrinsics, undistorted_.camera_matrix, FeatureDetector::kBorderPx);
+  }
   if (params_.clahe_clip_limit > 0.0) {
     clahe_ = cv::createCLAHE(params_.clahe_clip_limit, cv::Size(params_.clahe_tiles, params_.clahe_tiles));
   }
@@ -48,8 +52,8 @@ const cv::Mat& VisionFrontend::Prepare(const msgs::Image& frame) {
   }
   if (clahe_) clahe_->apply(grey_.pixels, grey_.pixels);
   grey_.t_sample = frame.t_sample;
-  if (params_.undistort_mode == UndistortMode::kKeypoints) return grey_.pixels;
-  undistorter_.Undistort(grey_, undistorted_frame_);
+  if (!undistorter_) return grey_.pixels;  // keypoint mode
+  undistorter_->Undistort(grey_, undistorted_frame_);
   return undistorted_frame_.pixels;
 }
 
@@ -60,8 +64,8 @@ const Features& VisionFrontend::Detect() {
 }
 
 const Features& VisionFrontend::DetectKeypoints() {
-  if (params_.undistort_mode == UndistortMode::kKeypoints) {
-    features_ = detector_.Detect(grey_.pixels, keypoint_undistorter_.mask());
+  if (keypoint_undistorter_) {
+    features_ = detector_.Detect(grey_.pixels, keypoint_undistorter_->mask());
   } else {
     features_ = detector_.Detect(undistorted_frame_.pixels);
   }
@@ -71,8 +75,8 @@ const Features& VisionFrontend::DetectKeypoints() {
 void VisionFrontend::UndistortKeypoints() {
   raw_pixels_.clear();
   for (const cv::KeyPoint& k : features_.keypoints) raw_pixels_.push_back(k.pt);
-  if (params_.undistort_mode == UndistortMode::kKeypoints) {
-    keypoint_undistorter_.Undistort(raw_pixels_, pixels_);
+  if (keypoint_undistorter_) {
+    keypoint_undistorter_->Undistort(raw_pixels_, pixels_);
   } else {
     pixels_ = raw_pixels_;  // detected on an undistorted frame already
   }

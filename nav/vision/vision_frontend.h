@@ -5,6 +5,7 @@
 // option, the whole frame undistorted first), keypoints projected onto the ground with a
 // pose estimate. The stages are public so `boomerang bench nav` can time
 // each one; Process() runs them all. Buffers are reused from frame to frame.
+#include <optional>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -77,13 +78,13 @@ class VisionFrontend {
 
  private:
   VisionFrontendParams params_;
-  Undistorter undistorter_;
   CameraIntrinsics undistorted_;
   GroundProjector projector_;
   FeatureDetector detector_;
   cv::Ptr<cv::CLAHE> clahe_;
   msgs::Image grey_;
-  KeypointUndistorter keypoint_undistorter_;
+  std::optional<Undistorter> undistorter_;                  // UndistortMode::kFrame only
+  std::optional<KeypointUndistorter> keypoint_undistorter_;  // UndistortMode::kKeypoints only
   msgs::Image undistorted_frame_;
   Features features_;
   std::vector<cv::Point2f> raw_pixels_;

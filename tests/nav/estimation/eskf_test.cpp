@@ -3,7 +3,10 @@
 
 #include <Eigen/Eigenvalues>
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <cstring>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "tests/nav/estimation/eskf_test_util.h"
@@ -21,6 +24,28 @@ SensorSimParams RestSensors() {
 }
 
 auto NoStep = [](msgs::TimeNs) {};
+
+TEST_CASE("ESKF rejects parameters out of range and names the field", "[eskf]") {
+  CHECK_NOTHROW(Eskf(EskfParams{}));
+  auto message_for = [](void (*spoil)(EskfParams&)) {
+    EskfParams p;
+    spoil(p);
+    try {
+      Eskf f(p);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  CHECK(message_for([](EskfParams& p) { p.accel_noise_density = 0.0; }) == "eskf.accel_noise_density is out of range");
+  CHECK(message_for([](EskfParams& p) { p.gyro_bias_random_walk = -1e-6; }) == "eskf.gyro_bias_random_walk is out of range");
+  CHECK(message_for([](EskfParams& p) { p.baro_sigma_m = std::nan(""); }) == "eskf.baro_sigma_m is out of range");
+  CHECK(message_for([](EskfParams& p) { p.history_period_s = 0.5; }) == "eskf.history_period_s is out of range");
+  CHECK(message_for([](EskfParams& p) { p.gps_reset_after_rejections = -1; }) ==
+        "eskf.gps_reset_after_rejections is out of range");
+  CHECK(message_for([](EskfParams& p) { p.mag_inclination_rad = 2.0; }) == "eskf.mag_inclination_rad is out of range");
+  CHECK(message_for([](EskfParams& p) { p.gps_bias_sigma_m = 0.0; }) == "no error");  // 0 turns the state off
+}
 
 TEST_CASE("ESKF at rest for 60 s holds attitude, heading and position", "[eskf]") {
   const SensorSimParams sp = RestSensors();

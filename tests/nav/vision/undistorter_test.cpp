@@ -87,4 +87,18 @@ TEST_CASE("Undistorter: alpha and bad input", "[nav][vision][undistorter]") {
   CHECK_THROWS_AS(Undistorter(zero), std::invalid_argument);
 }
 
+TEST_CASE("The undistorted camera matrix alone is the one the Undistorter maps to", "[nav][vision][undistorter]") {
+  // A keypoint-only front end builds no maps, only this matrix: it must be the same.
+  const CameraIntrinsics cam = testing::TestCamera();
+  for (double alpha : {-1.0, 0.0, 0.5, 1.0}) {
+    INFO("alpha " << alpha);
+    UndistorterParams p;
+    p.alpha = alpha;
+    CHECK(UndistortedCameraMatrix(cam, p) == Undistorter(cam, p).new_camera_matrix());
+  }
+  UndistorterParams bad;
+  bad.border_grey = 300;
+  CHECK_THROWS_AS(UndistortedCameraMatrix(cam, bad), std::invalid_argument);
+}
+
 }  // namespace boomerang::nav
