@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "nav/control/param_check.h"
+#include "nav/param_check.h"
 #include "nav/control/attitude.h"
 
 namespace boomerang::nav {

@@ -1,6 +1,6 @@
 #pragma once
-// Range checks for the controllers' Params: the YAML binding checks first and names the
-// file and line; these guard Params built in code.
+// Range checks for the nav components' Params (controllers, filter): the YAML binding
+// checks first and names the file and line; these guard Params built in code.
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -13,5 +13,6 @@ inline void RequireParam(bool ok, const char* component, const char* field) {
 }
 
 inline bool PositiveFinite(double v) { return std::isfinite(v) && v > 0.0; }
+inline bool NonNegativeFinite(double v) { return std::isfinite(v) && v >= 0.0; }
 
 }  // namespace boomerang::nav
