@@ -16,7 +16,9 @@ function(boomerang_library name)
   target_link_libraries(${name} PUBLIC ${ARG_LINKS} PRIVATE ${ARG_PRIVATE_LINKS})
 endfunction()
 
-# boomerang_test(NAME SOURCES ... LINKS ...): a Catch2 executable, its cases discovered by CTest.
+# boomerang_test(NAME SOURCES ... LINKS ...): a Catch2 executable, its cases discovered by
+# CTest. A case that prints the marker of tests/support/skip.h (it ran nothing: no data
+# pack, no golden for this backend) counts as skipped, not passed.
 function(boomerang_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LINKS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
@@ -24,7 +26,7 @@ function(boomerang_test name)
   target_link_libraries(${name} PRIVATE boomerang_catch_main ${ARG_LINKS})
   target_compile_definitions(${name} PRIVATE BOOMERANG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                       PROPERTIES LABELS "${ARG_LABELS}")
+                       PROPERTIES LABELS "${ARG_LABELS}" SKIP_REGULAR_EXPRESSION "BOOMERANG_SKIPPED: ")
 endfunction()
 
 # Fails the configure step if `target` links, directly or through its dependencies, any

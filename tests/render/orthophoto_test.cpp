@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "render/input_error.h"
+#include "tests/support/skip.h"
 #include "render/world.h"
 #include "test_worlds.h"
 
@@ -95,8 +96,7 @@ TEST_CASE("The Autzen orthophoto: 3248 x 4385 px at 0.3048 m", "[render][orthoph
   try {
     world = World::Load(wp);
   } catch (const InputError& e) {
-    WARN("Autzen data pack not found (" << e.what() << "); skipped");
-    return;
+    BOOMERANG_SKIP("the Autzen data pack is not on the data search path (" << e.what() << ")");
   }
   const Orthophoto& o = *world->orthophoto();
   CHECK(o.width() == 3248);

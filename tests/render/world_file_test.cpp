@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "render/input_error.h"
+#include "tests/support/skip.h"
 
 using namespace boomerang::render;
 
@@ -16,7 +17,6 @@ std::string ErrorOf(const std::function<void()>& f) {
   }
   return "";
 }
-const std::string kAutzenDir = std::string(BOOMERANG_SOURCE_DIR) + "/../shared/data/ground/autzen";
 }  // namespace
 
 TEST_CASE("A world file gives the six affine terms in A, D, B, E, C, F order", "[render][world_file]") {
@@ -66,14 +66,12 @@ TEST_CASE("Bad WKT is an input error", "[render][world_file]") {
 }
 
 TEST_CASE("The Autzen data pack is in feet", "[render][world_file][autzen]") {
-  if (!std::filesystem::exists(kAutzenDir + "/autzen.wld")) {
-    WARN("Autzen data pack not found at " << kAutzenDir << "; skipped");
-    return;
-  }
-  const WorldFile w = ReadWorldFile(kAutzenDir + "/autzen.wld");
+  const std::string autzen_dir = boomerang::testing::AutzenDataDir();
+  if (autzen_dir.empty()) BOOMERANG_SKIP("the Autzen data pack is not on the data search path");
+  const WorldFile w = ReadWorldFile(autzen_dir + "/autzen.wld");
   CHECK(w.a == 1.0);
   CHECK(w.e == -1.0);
-  const LinearUnit u = ReadWktLinearUnit(kAutzenDir + "/autzen-srs.wkt");
+  const LinearUnit u = ReadWktLinearUnit(autzen_dir + "/autzen-srs.wkt");
   CHECK(u.name == "foot");
   CHECK(u.metres == 0.3048);
 }

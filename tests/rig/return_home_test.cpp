@@ -6,6 +6,8 @@
 
 #include "rig/config/scenario_config.h"
 #include "rig/trial.h"
+#include "tests/support/camera_golden.h"
+#include "tests/support/skip.h"
 
 using namespace boomerang;
 
@@ -14,11 +16,7 @@ std::string ScenarioPath(const std::string& name) {
   return std::string(BOOMERANG_SOURCE_DIR) + "/data/scenarios/" + name + ".yaml";
 }
 
-bool HaveAutzen() {
-  return std::filesystem::exists(std::string(BOOMERANG_SOURCE_DIR) + "/../shared/data/ground/autzen/autzen.jpg") ||
-         (std::getenv("BOOMERANG_DATA") &&
-          std::filesystem::exists(std::string(std::getenv("BOOMERANG_DATA")) + "/ground/autzen/autzen.jpg"));
-}
+bool HaveAutzen() { return !testing::AutzenDataDir().empty(); }
 
 rig::TrialResult Fly(const std::string& name, std::uint64_t seed, const std::vector<std::string>& overrides = {}) {
   const rig::Scenario s = rig::LoadScenario(ScenarioPath(name), overrides);
@@ -50,15 +48,48 @@ void CheckReturnHome(const rig::TrialResult& r) {
   CHECK(Metric(r, "map_points") > 1000);
   CHECK(Metric(r, "time_to_home_s") > 0.0);
 }
+
+// Seed 1 of each camera scenario is pinned: the truth's state hash over every tick must
+// be the golden one of this EGL backend. A backend with no goldens is reported here (and
+// as a ctest skip by "This EGL backend has camera goldens").
+void CheckCameraGolden(const rig::TrialResult& r) {
+  const nlohmann::json goldens = testing::LoadCameraGoldens();
+  if (!goldens.contains(r.camera_backend)) {
+    WARN("no camera golden for the EGL backend '" << r.camera_backend
+                                                   << "': the state hash is not checked (tools/update-golden.sh adds it)");
+    return;
+  }
+  const nlohmann::json& pinned = goldens.at(r.camera_backend);
+  INFO("backend " << r.camera_backend << ", scenario " << r.scenario);
+  REQUIRE(pinned.contains(r.scenario));
+  const nlohmann::json& g = pinned.at(r.scenario);
+  REQUIRE(g.at("seed").get<std::uint64_t>() == r.seed);
+  CHECK(r.state_hash == g.at("state_hash").get<std::string>());
+  CHECK(r.outcome == g.at("outcome").get<std::string>());
+}
 }  // namespace
+
+TEST_CASE("This EGL backend has camera goldens", "[mission][golden]") {
+  // A short flight with the camera on names the backend that draws its frames.
+  const rig::TrialResult r = Fly("return_home_generated", 1, {"duration_s=0.2"});
+  const nlohmann::json goldens = testing::LoadCameraGoldens();
+  if (!goldens.contains(r.camera_backend)) {
+    BOOMERANG_SKIP("no camera golden for the EGL backend '" << r.camera_backend
+                                                             << "': run tools/update-golden.sh to add it");
+  }
+  for (const char* scenario : testing::kCameraGoldenScenarios) {
+    if (testing::NeedsAutzen(scenario) && !HaveAutzen()) continue;
+    INFO("scenario " << scenario);
+    CHECK(goldens.at(r.camera_backend).contains(scenario));
+  }
+}
 
 #define RETURN_HOME_AUTZEN(seed)                                                                  \
   TEST_CASE("return_home_autzen seed " #seed " lands home", "[mission][autzen]") {                \
-    if (!HaveAutzen()) {                                                                          \
-      WARN("Autzen data pack not found; skipped");                                                \
-      return;                                                                                     \
-    }                                                                                             \
-    CheckReturnHome(Fly("return_home_autzen", seed));                                             \
+    if (!HaveAutzen()) BOOMERANG_SKIP("the Autzen data pack is not on the data search path");    \
+    const rig::TrialResult r = Fly("return_home_autzen", seed);                                   \
+    CheckReturnHome(r);                                                                           \
+    if (seed == 1) CheckCameraGolden(r);                                                          \
   }
 RETURN_HOME_AUTZEN(1)
 RETURN_HOME_AUTZEN(2)
@@ -68,7 +99,9 @@ RETURN_HOME_AUTZEN(5)
 
 #define RETURN_HOME_GENERATED(seed)                                                               \
   TEST_CASE("return_home_generated seed " #seed " lands home", "[mission][generated]") {          \
-    CheckReturnHome(Fly("return_home_generated", seed));                                          \
+    const rig::TrialResult r = Fly("return_home_generated", seed);                                \
+    CheckReturnHome(r);                                                                           \
+    if (seed == 1) CheckCameraGolden(r);                                                          \
   }
 RETURN_HOME_GENERATED(1)
 RETURN_HOME_GENERATED(2)
@@ -85,6 +118,7 @@ TEST_CASE("no_gps_from_start flies its loop on the camera and lands within 5 m",
   // Deterministic: the same seed again gives the same truth, tick for tick.
   const rig::TrialResult b = Fly("no_gps_from_start", 1);
   CHECK(a.state_hash == b.state_hash);
+  CheckCameraGolden(a);
 }
 
 TEST_CASE("A 5 s camera blackout on the way home is bridged on dead reckoning", "[mission]") {
@@ -127,10 +161,7 @@ TEST_CASE("A 5 s camera blackout on the way home is bridged on dead reckoning", 
 }
 
 TEST_CASE("A GPS that jumps away is caught on the map and the drone still comes home", "[mission][autzen]") {
-  if (!HaveAutzen()) {
-    WARN("Autzen data pack not found; skipped");
-    return;
-  }
+  if (!HaveAutzen()) BOOMERANG_SKIP("the Autzen data pack is not on the data search path");
   const rig::TrialResult r = Fly("return_home_spoofed", 1);
   INFO("outcome " << r.outcome << ", metrics " << r.metrics.dump());
   // The jump comes at 100 s; the filter refuses it, the map agrees with the estimate.
@@ -145,4 +176,5 @@ TEST_CASE("A GPS that jumps away is caught on the map and the drone still comes 
   CHECK(r.outcome == "landed");
   CHECK(r.home_error_m <= 3.0);
   CHECK(Metric(r, "loc_max_error_m") <= 5.0);
+  CheckCameraGolden(r);
 }
