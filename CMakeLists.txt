@@ -52,12 +52,13 @@ add_subdirectory(nav)
 add_subdirectory(render)
 add_subdirectory(tools)
 
-# The nav stack sees messages only (DESIGN.md): checked on every configure.
-foreach(nav_target boomerang_nav boomerang_nav_control boomerang_nav_estimation boomerang_nav_mission boomerang_nav_vision
-                   boomerang_nav_localization boomerang_nav_mapping)
-  boomerang_forbid_links(${nav_target} boomerang_physics boomerang_sensors boomerang_render boomerang_rig
-                         boomerang_rig_core boomerang_scenario boomerang_config boomerang_calibration_target)
-endforeach()
+# The layering (docs/architecture.md), checked on every configure: rig/base links nothing
+# of the project; physics and render link only themselves and rig/base; the nav stack
+# sees messages only, so it never links physics, render, the rig or the tools.
+boomerang_check_layer(rig/base ALLOW "^boomerang_base$")
+boomerang_check_layer(physics ALLOW "^boomerang_base$" "^boomerang_physics" "^boomerang_sensors$" "^boomerang_bullet$")
+boomerang_check_layer(render ALLOW "^boomerang_base$" "^boomerang_render$")
+boomerang_check_layer(nav ALLOW "^boomerang_base$" "^boomerang_nav")
 
 if(BOOMERANG_BUILD_TESTS)
   enable_testing()

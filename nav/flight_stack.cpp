@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "rig/base/bad_input.h"
+
 namespace boomerang::nav {
 
 FlightStack::FlightStack(const FlightStackParams& params)
@@ -19,14 +21,16 @@ FlightStack::FlightStack(const FlightStackParams& params)
   if (params.vision.enabled) vision_ = std::make_unique<VisualNavigation>(params.vision);
 }
 
-void FlightStack::OnImage(const msgs::Image& image) {
+const msgs::VisionFrameReport* FlightStack::OnImage(const msgs::Image& image) {
   ++frames_seen_;
-  if (!vision_) return;
+  if (!vision_) return nullptr;
   vision_->OnFrame(image, estimator_, gps_fix_);
-  if (!estimator_.initialized()) return;
-  const Eigen::Vector3d w = estimate_.w_WB_B;  // the rate loops keep the newest gyro
-  estimate_ = estimator_.Estimate();
-  estimate_.w_WB_B = w;
+  if (estimator_.initialized()) {
+    const Eigen::Vector3d w = estimate_.w_WB_B;  // the rate loops keep the newest gyro
+    estimate_ = estimator_.Estimate();
+    estimate_.w_WB_B = w;
+  }
+  return &vision_->last_frame();
 }
 
 void FlightStack::OnImu(const msgs::ImuSample& imu) {
@@ -105,6 +109,49 @@ const msgs::MotorCommand& FlightStack::RunStabiliser(msgs::TimeNs t) {
   }
   motors_ = stabiliser_.Update(estimate_, control_, t);
   return motors_;
+}
+
+msgs::NavTelemetry FlightStack::Telemetry() const {
+  msgs::NavTelemetry t;
+  t.t_sample = estimate_.t_sample;
+  t.estimate = estimate_;
+  t.mode = mission_.state();
+  t.destination_W = mission_.output().destination_W;
+  t.home_W = mission_.home_W();
+  t.gps_trusted = gps_fix_ && estimator_.gps_trusted();
+  t.jammed = mission_.jammed();
+  t.frame_origin = FrameOrigin();
+  return t;
+}
+
+msgs::NavReport FlightStack::Report() const {
+  msgs::NavReport r;
+  r.filter = estimator_.eskf().counters();
+  r.events = mission_.events();
+  r.frame_origin = FrameOrigin();
+  if (vision_) {
+    r.has_vision = true;
+    r.vision = vision_->stats();
+    r.map = vision_->map().Stats();
+    r.map_points_W.reserve(r.map.points);
+    for (const auto& [key, cell] : vision_->map().cells()) {
+      for (const MapPoint& p : cell) r.map_points_W.push_back(p.p_W);
+    }
+  }
+  return r;
+}
+
+void FlightStack::LoadMap(const std::string& path) {
+  if (!vision_) throw BadInput("--map-in: the scenario's camera is off, so the nav has no map to load into");
+  vision_->SetMap(GridMap::Load(path));
+}
+
+void FlightStack::SaveMap(const std::string& path) const {
+  if (vision_) vision_->map().Save(path);
+}
+
+msgs::NavFrameOrigin FlightStack::FrameOrigin() const {
+  return estimator_.frame_from_gps() ? msgs::NavFrameOrigin::kGps : msgs::NavFrameOrigin::kTakeoff;
 }
 
 }  // namespace boomerang::nav

@@ -3,35 +3,23 @@
 // point-to-point autopilot and the stabiliser. It is fed sensor messages (in delivery
 // order) and asked for motor commands at the control rates; it never sees truth.
 #include <memory>
+#include <string>
 #include <vector>
 
-#include "nav/control/gain_profile.h"
 #include "nav/control/ptp_autopilot.h"
 #include "nav/control/stabiliser.h"
 #include "nav/estimation/estimator.h"
+#include "nav/flight_stack_params.h"
 #include "nav/mission/mission.h"
 #include "nav/visual_navigation.h"
-#include "rig/msgs/control.h"
-#include "rig/msgs/estimate.h"
-#include "rig/msgs/image.h"
-#include "rig/msgs/sensors.h"
-#include "rig/msgs/status.h"
+#include "rig/base/msgs/control.h"
+#include "rig/base/msgs/estimate.h"
+#include "rig/base/msgs/image.h"
+#include "rig/base/msgs/nav_report.h"
+#include "rig/base/msgs/sensors.h"
+#include "rig/base/msgs/status.h"
 
 namespace boomerang::nav {
-
-struct FlightStackParams {
-  EstimatorParams estimator;
-  GainProfile gains = TunedGains();
-  MissionParams mission;
-  VisualNavigationParams vision;  // off unless the rig turns it on with the camera
-  // The filter propagates at this rate on the mean of the IMU samples in between (PX4's
-  // EKF2 does the same): covariance propagation at 1 kHz would cost more than the
-  // physics. Must divide the IMU rate. (0, imu rate]
-  double filter_rate_hz = 250.0;
-  double imu_rate_hz = 1000.0;  // what the IMU delivers, Hz (the rig copies the sensor's)
-  double arm_delay_s = 0.5;     // s after the estimator is initialised before the motors spin up
-  double liftoff_height_m = 1.0;  // below this on take-off the horizontal loops are held reset, m
-};
 
 class FlightStack {
  public:
@@ -43,28 +31,37 @@ class FlightStack {
   void OnGps(const msgs::GpsFix& fix);
   void OnRc(const msgs::RcFrame& rc) { rc_link_ = rc.link_ok; }
   // /drone/camera/1: mapping while the GPS is good, map fixes and odometry once it is not.
-  void OnImage(const msgs::Image& image);
+  // Returns what the vision made of the frame; null when params.vision.enabled is false.
+  const msgs::VisionFrameReport* OnImage(const msgs::Image& image);
   std::int64_t frames_seen() const { return frames_seen_; }
-  // The camera's part; null when params.vision.enabled is false.
-  const VisualNavigation* vision() const { return vision_.get(); }
-  VisualNavigation* vision() { return vision_.get(); }
 
   // The mission and the point-to-point autopilot; call at gains.autopilot.rate_hz.
   void RunAutopilot(msgs::TimeNs t);
   // The stabiliser; call at gains.stabiliser.rate_hz. Zero power while disarmed.
   const msgs::MotorCommand& RunStabiliser(msgs::TimeNs t);
 
+  // /drone/nav/estimate, /drone/control and /drone/status/ros as they stand.
   const msgs::NavEstimate& estimate() const { return estimate_; }
   const msgs::AttitudeHeightCommand& control() const { return control_; }
-  const Mission& mission() const { return mission_; }
-  const Estimator& estimator() const { return estimator_; }
   msgs::NavState state() const { return mission_.state(); }
-  bool gps_fix() const { return gps_fix_; }
-  // A fix the nav believes (not caught spoofing).
-  bool gps_usable() const { return gps_fix_ && estimator_.gps_trusted(); }
+
+  // What the nav reports about itself (rig/base/msgs/nav_report.h): its telemetry now,
+  // and at the end of a flight its account of it. The rig records and judges these;
+  // it never reaches into the components.
+  msgs::NavTelemetry Telemetry() const;
+  msgs::NavReport Report() const;
+
+  // The ground map: one from an earlier flight to start with (throws MapFileError for a
+  // bad file, BadInput when the camera is off and there is no map to load into), and
+  // the current one saved (GridMap's file format).
+  void LoadMap(const std::string& path);
+  void SaveMap(const std::string& path) const;
+
   const FlightStackParams& params() const { return params_; }
 
  private:
+  msgs::NavFrameOrigin FrameOrigin() const;
+
   FlightStackParams params_;
   Estimator estimator_;
   Mission mission_;

@@ -60,7 +60,7 @@ void VisualNavigation::OnFrame(const msgs::Image& frame, Estimator& estimator, b
   ++stats_.frames;
   const msgs::TimeNs t = frame.t_sample;
   const bool gps_good = gps_fix && estimator.gps_trusted();
-  outcome_ = FrameOutcome{};
+  outcome_ = msgs::VisionFrameReport{};
   outcome_.t = t;
   outcome_.gps_good = gps_good;
   if (!estimator.initialized()) return;

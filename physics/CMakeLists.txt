@@ -8,6 +8,6 @@ boomerang_library(boomerang_physics
     environment.cpp
     motor.cpp
     world.cpp
-  LINKS boomerang_msgs boomerang_rng boomerang_bullet Eigen3::Eigen)
+  LINKS boomerang_base boomerang_bullet Eigen3::Eigen)
 
 add_subdirectory(sensors)

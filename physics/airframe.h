@@ -16,7 +16,7 @@
 #include <string_view>
 
 #include "physics/motor.h"
-#include "rig/msgs/control.h"
+#include "rig/base/msgs/control.h"
 
 namespace boomerang::physics {
 

@@ -10,7 +10,7 @@
 // field moves past the vehicle (Taylor's hypothesis): the airspeed against the mean wind.
 #include <Eigen/Core>
 
-#include "rig/rng.h"
+#include "rig/base/rng.h"
 
 namespace boomerang::physics {
 

@@ -5,8 +5,8 @@
 #include <Eigen/Geometry>
 #include <array>
 
-#include "rig/msgs/control.h"
-#include "rig/msgs/time.h"
+#include "rig/base/msgs/control.h"
+#include "rig/base/msgs/time.h"
 
 namespace boomerang::physics {
 

@@ -26,9 +26,9 @@
 #include "physics/environment.h"
 #include "physics/motor.h"
 #include "physics/truth.h"
-#include "rig/msgs/control.h"
-#include "rig/msgs/time.h"
-#include "rig/rng.h"
+#include "rig/base/msgs/control.h"
+#include "rig/base/msgs/time.h"
+#include "rig/base/rng.h"
 
 namespace boomerang::physics {
 

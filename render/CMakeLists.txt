@@ -27,7 +27,7 @@ boomerang_library(boomerang_render
     scene.cpp
     world.cpp
     world_file.cpp
-  LINKS boomerang_msgs boomerang_rng Eigen3::Eigen opencv_core opencv_imgproc opencv_imgcodecs
+  LINKS boomerang_base Eigen3::Eigen opencv_core opencv_imgproc opencv_imgcodecs
   PRIVATE_LINKS OpenGL::EGL ${BOOMERANG_GLESV2_LIBRARY})
 target_include_directories(boomerang_render SYSTEM PRIVATE ${BOOMERANG_GLES3_INCLUDE_DIR})
 # Where the data search path starts (<repo>/../shared/data, <repo>/data).

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "rig/rng.h"
+#include "rig/base/rng.h"
 
 namespace boomerang::render {
 

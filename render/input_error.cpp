@@ -10,6 +10,6 @@ std::string Format(const std::string& file, int line, const std::string& message
 }  // namespace
 
 InputError::InputError(const std::string& file, int line, const std::string& message)
-    : std::runtime_error(Format(file, line, message)), file_(file), line_(line) {}
+    : BadInput(Format(file, line, message)), file_(file), line_(line) {}
 
 }  // namespace boomerang::render

@@ -5,9 +5,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "rig/base/bad_input.h"
+
 namespace boomerang::render {
 
-class InputError : public std::runtime_error {
+class InputError : public BadInput {
  public:
   InputError(const std::string& file, int line, const std::string& message);
   explicit InputError(const std::string& message) : InputError("", 0, message) {}

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "render/camera_model.h"
-#include "rig/rng.h"
+#include "rig/base/rng.h"
 
 namespace boomerang::render {
 

@@ -1,10 +1,6 @@
-# rig/msgs: plain message structs, the only thing physics, render and nav share.
-boomerang_library(boomerang_msgs
-  SOURCES msgs/status.cpp
-  LINKS Eigen3::Eigen opencv_core)
-
-# Named random streams: physics and render noise draws from these (nav needs none).
-boomerang_library(boomerang_rng SOURCES rng.cpp)
+# rig: the orchestrator. Clock, task rates, bus, scenarios, the trial loop, recording,
+# metrics and the state hash; below everything, rig/base (the shared vocabulary).
+add_subdirectory(base)
 
 # Strict YAML binding (only rig parses YAML).
 boomerang_library(boomerang_config
@@ -14,7 +10,7 @@ boomerang_library(boomerang_config
 # Clock, task rates, bus, state hash: the deterministic core of the trial loop.
 boomerang_library(boomerang_rig_core
   SOURCES clock.cpp rate.cpp state_hash.cpp
-  LINKS boomerang_msgs)
+  LINKS boomerang_base)
 
 # Without EGL there is no renderer (and no camera: asking for one is a clear error).
 if(BOOMERANG_WITH_EGL)
@@ -40,10 +36,3 @@ boomerang_library(boomerang_rig
         nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/config/render_config.cmake)
-include(${CMAKE_CURRENT_SOURCE_DIR}/calibration_target.cmake)
-add_subdirectory(detector_bench)
-
-# The Monte Carlo trials: the report links the renderer (the shared orthophoto).
-if(BOOMERANG_WITH_EGL)
-  add_subdirectory(trials)
-endif()

@@ -7,8 +7,8 @@
 #include "physics/truth.h"
 #include "render/camera_params.h"
 #include "render/world_params.h"
-#include "rig/msgs/image.h"
-#include "rig/rng.h"
+#include "rig/base/msgs/image.h"
+#include "rig/base/rng.h"
 
 namespace boomerang::rig {
 

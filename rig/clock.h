@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "rig/msgs/time.h"
+#include "rig/base/msgs/time.h"
 
 namespace boomerang::rig {
 

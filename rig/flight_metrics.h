@@ -6,8 +6,8 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
-#include "rig/msgs/status.h"
-#include "rig/msgs/time.h"
+#include "rig/base/msgs/status.h"
+#include "rig/base/msgs/time.h"
 
 namespace boomerang::rig {
 

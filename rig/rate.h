@@ -6,11 +6,13 @@
 #include <stdexcept>
 #include <string>
 
+#include "rig/base/bad_input.h"
+
 namespace boomerang::rig {
 
-class RateError : public std::runtime_error {
+class RateError : public BadInput {
  public:
-  using std::runtime_error::runtime_error;
+  using BadInput::BadInput;
 };
 
 class TaskRate {

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string>
 
-#include "nav/flight_stack.h"
+#include "nav/flight_stack_params.h"
 #include "physics/airframe.h"
 #include "physics/environment.h"
 #include "physics/sensors/barometer.h"

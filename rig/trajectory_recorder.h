@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "physics/truth.h"
-#include "rig/msgs/estimate.h"
-#include "rig/msgs/status.h"
+#include "rig/base/msgs/estimate.h"
+#include "rig/base/msgs/status.h"
 
 namespace boomerang::rig {
 

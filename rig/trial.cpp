@@ -15,9 +15,9 @@
 #include "rig/camera_task.h"
 #include "rig/clock.h"
 #include "rig/flight_metrics.h"
-#include "rig/msgs/topics.h"
+#include "rig/base/msgs/topics.h"
 #include "rig/rate.h"
-#include "rig/rng.h"
+#include "rig/base/rng.h"
 #include "rig/state_hash.h"
 
 namespace boomerang::rig {
@@ -73,16 +73,13 @@ struct Trial::Impl {
     if (camera) result.vision_log.reserve(static_cast<std::size_t>(s.duration_s * s.camera.params.rate_hz) + 1);
     blackout_start = msgs::FromSeconds(s.camera.blackout_start_s);
     blackout_end = blackout_start + msgs::FromSeconds(s.camera.blackout_duration_s);
-    if (!options.map_in.empty()) {
-      if (!stack.vision()) throw std::invalid_argument("--map-in: the scenario's camera is off, so the nav has no map to load into");
-      stack.vision()->SetMap(nav::GridMap::Load(options.map_in));
-    }
+    if (!options.map_in.empty()) stack.LoadMap(options.map_in);
   }
 
   // The nav frame is the GPS's ENU once it has had a fix; before (or without) one it is
   // centred on the take-off point.
-  Eigen::Vector2d NavToWorld() const {
-    return stack.estimator().frame_from_gps() ? Eigen::Vector2d::Zero() : Eigen::Vector2d(home_W.head<2>());
+  Eigen::Vector2d NavToWorld(msgs::NavFrameOrigin origin) const {
+    return origin == msgs::NavFrameOrigin::kGps ? Eigen::Vector2d::Zero() : Eigen::Vector2d(home_W.head<2>());
   }
 
   void HashTruth(const physics::Truth& tr) {
@@ -103,25 +100,26 @@ struct Trial::Impl {
   }
 
   void Record(const physics::Truth& tr) {
-    const msgs::NavEstimate& est = stack.estimate();
-    const Eigen::Vector3d destination = stack.mission().output().destination_W;
+    const msgs::NavTelemetry nav = stack.Telemetry();
+    const msgs::NavEstimate& est = nav.estimate;
+    const Eigen::Vector3d& destination = nav.destination_W;
     FlightSample fs;
     fs.t = tr.t;
     fs.p_true = tr.p_WB - home_W;
     fs.v_true = tr.v_WB;
     // The nav frame horizontally (see NavToWorld), height above take-off vertically.
-    const Eigen::Vector2d o = NavToWorld();
+    const Eigen::Vector2d o = NavToWorld(nav.frame_origin);
     const Eigen::Vector3d est_W(est.p_WB.x() + o.x(), est.p_WB.y() + o.y(), est.p_WB.z() + home_W.z());
     const Eigen::Vector3d destination_W(destination.x() + o.x(), destination.y() + o.y(), destination.z() + home_W.z());
     fs.p_est = est_W - home_W;
     // What the mission asks for, relative to the take-off point the nav believes in, is
     // judged against the true take-off point: the user asked for "10 m above home".
-    const Eigen::Vector2d nav_home = stack.mission().home_W();
+    const Eigen::Vector2d& nav_home = nav.home_W;
     fs.destination = Eigen::Vector3d(destination.x() - nav_home.x(), destination.y() - nav_home.y(), destination.z());
     fs.p_est_nav = Eigen::Vector3d(est.p_WB.x() - nav_home.x(), est.p_WB.y() - nav_home.y(), est.p_WB.z());
-    fs.mode = stack.state();
-    fs.gps_fix = stack.gps_usable();
-    fs.jammed = stack.mission().jammed();
+    fs.mode = nav.mode;
+    fs.gps_fix = nav.gps_trusted;
+    fs.jammed = nav.jammed;
     metrics.Observe(fs);
     if (options.record_trajectory) {
       msgs::NavEstimate world_est = est;
@@ -161,8 +159,7 @@ struct Trial::Impl {
     gps_topic.Deliver(tick, [this](const msgs::GpsFix& m) { stack.OnGps(m); });
     rc_topic.Deliver(tick, [this](const msgs::RcFrame& m) { stack.OnRc(m); });
     camera_topic.Deliver(tick, [this, &tr](const msgs::Image& m) {
-      stack.OnImage(m);
-      if (const nav::VisualNavigation* vision = stack.vision()) LogFrame(*vision, tr);
+      if (const msgs::VisionFrameReport* frame = stack.OnImage(m)) LogFrame(*frame, tr);
     });
     if (autopilot_rate.Due(tick)) stack.RunAutopilot(t);
     if (stabiliser_rate.Due(tick)) motors_topic.Publish(stack.RunStabiliser(t), tick);
@@ -174,8 +171,7 @@ struct Trial::Impl {
     return !ended;
   }
 
-  void LogFrame(const nav::VisualNavigation& vision, const physics::Truth& tr) {
-    const nav::FrameOutcome& o = vision.last_frame();
+  void LogFrame(const msgs::VisionFrameReport& o, const physics::Truth& tr) {
     VisionLogRow r;
     r.t = msgs::ToSeconds(o.t);
     r.height_true_m = tr.p_WB.z() - home_W.z();
@@ -189,8 +185,8 @@ struct Trial::Impl {
     r.matches = o.matches;
     r.inliers = o.inliers;
     r.reason = o.reason;
-    const Eigen::Vector2d nav_home = stack.mission().home_W();
-    const Eigen::Vector2d est_home = stack.estimate().p_WB.head<2>() - nav_home;
+    const msgs::NavTelemetry nav = stack.Telemetry();
+    const Eigen::Vector2d est_home = nav.estimate.p_WB.head<2>() - nav.home_W;
     r.error_m = (est_home - (tr.p_WB - home_W).head<2>()).norm();
     result.vision_log.push_back(std::move(r));
   }
@@ -230,26 +226,27 @@ struct Trial::Impl {
     result.home_error_m = (tr.p_WB - home_W).head<2>().norm();
     result.home_W = home_W.head<2>();
     result.metrics = metrics.Summary();
+    const msgs::NavReport report = stack.Report();
     // What the filter refused or had to reset: a healthy flight shows few.
-    const nav::EskfCounters& fc = stack.estimator().eskf().counters();
+    const msgs::FilterCounters& fc = report.filter;
     result.metrics["filter"] = {{"baro_rejected", fc.baro_rejected},
                                 {"baro_resets", fc.baro_resets},
                                 {"gps_position_rejected", fc.gps_position_rejected},
                                 {"gps_resets", fc.gps_resets},
                                 {"accel_clipped_steps", fc.accel_clipped_steps}};
-    result.events = stack.mission().events();
+    result.events = report.events;
     if (options.record_trajectory) result.trajectory = recorder.rows();
     if (camera) {
       result.camera_frames = camera->frames();
       result.camera_backend = camera->backend_name();
       result.video_path = camera->video_path();
     }
-    if (const nav::VisualNavigation* vision = stack.vision()) AddVisionMetrics(*vision);
+    if (report.has_vision) AddVisionMetrics(report);
     return result;
   }
 
-  void AddVisionMetrics(const nav::VisualNavigation& vision) {
-    const nav::VisualNavigationStats& st = vision.stats();
+  void AddVisionMetrics(const msgs::NavReport& report) {
+    const msgs::VisionStats& st = report.vision;
     nlohmann::json& m = result.metrics;
     // Of the frames taken in flight with no (trusted) GPS, those with a map fix the
     // filter took.
@@ -263,25 +260,23 @@ struct Trial::Impl {
     m["position_resets"] = st.resets;
     m["odometry_fixes"] = st.odometry_fixes;
     if (st.spoof_detected_at_s >= 0.0) m["spoof_detected_at_s"] = st.spoof_detected_at_s;
-    const nav::GridMapStats ms = vision.map().Stats();
+    const msgs::MapStats& ms = report.map;
     m["map_cells"] = ms.cells;
     m["map_points"] = ms.points;
     m["map_bytes"] = ms.bytes;
     // From the loss of the GPS (in flight; the take-off when there never was one) to
     // touchdown.
     double landed_t = -1.0;
-    for (const nav::MissionEvent& e : stack.mission().events()) {
+    for (const msgs::MissionEvent& e : report.events) {
       if (e.to == msgs::NavState::kLanded) landed_t = msgs::ToSeconds(e.t);
     }
     if (m.contains("gps_lost_at_s") && landed_t >= m["gps_lost_at_s"].get<double>()) {
       m["time_to_home_s"] = std::round(1e3 * (landed_t - m["gps_lost_at_s"].get<double>())) / 1e3;
     }
-    const Eigen::Vector2d o = NavToWorld();
-    result.map_points_W.reserve(ms.points);
-    for (const auto& [key, cell] : vision.map().cells()) {
-      for (const nav::MapPoint& p : cell) result.map_points_W.push_back(p.p_W + o);
-    }
-    if (!options.map_out.empty()) vision.map().Save(options.map_out);
+    const Eigen::Vector2d o = NavToWorld(report.frame_origin);
+    result.map_points_W.reserve(report.map_points_W.size());
+    for (const Eigen::Vector2d& p : report.map_points_W) result.map_points_W.push_back(p + o);
+    if (!options.map_out.empty()) stack.SaveMap(options.map_out);
   }
 
   const Scenario scenario;  // a copy: a trial never depends on its caller keeping the scenario alive

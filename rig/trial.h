@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "nav/mission/mission.h"
+#include "rig/base/msgs/nav_report.h"
 #include "rig/scenario.h"
 #include "rig/trajectory_recorder.h"
 #include "rig/vision_log.h"
@@ -27,7 +27,7 @@ struct TrialResult {
   Eigen::Vector2d home_W = Eigen::Vector2d::Zero();  // the take-off point, world
   std::int64_t ticks = 0;
   nlohmann::json metrics;
-  std::vector<nav::MissionEvent> events;
+  std::vector<msgs::MissionEvent> events;
   std::vector<TrajectoryRow> trajectory;  // world frame
   std::int64_t camera_frames = 0;
   std::string camera_backend;  // the EGL backend that drew them

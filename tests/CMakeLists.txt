@@ -9,3 +9,7 @@ add_subdirectory(physics)
 add_subdirectory(nav)
 add_subdirectory(render)
 add_subdirectory(tools)
+
+# cmake/: the configure-time layering check refuses a bottom layer that links upwards.
+add_test(NAME layer_check COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cmake/layer_check_test.sh)
+set_tests_properties(layer_check PROPERTIES LABELS rig)

@@ -1,3 +1,14 @@
+# tools/: the applications built on the rig, and the `boomerang` command line.
+#   calibration/     the synthetic chessboard target (`boomerang calibrate --synthetic`)
+#   detector_bench/  the feature-detector benchmark (`boomerang bench-detectors`)
+#   trials/          the Monte Carlo return-home trials (`boomerang trials`)
+add_subdirectory(calibration)
+add_subdirectory(detector_bench)
+# The report links the renderer (it draws the shared orthophoto under the tracks).
+if(BOOMERANG_WITH_EGL)
+  add_subdirectory(trials)
+endif()
+
 # The commands, each a library so the tests can call them in-process.
 if(BOOMERANG_WITH_EGL)
   boomerang_library(boomerang_render_tools

@@ -17,18 +17,18 @@
 #include "render/input_error.h"
 #include "render/renderer.h"
 #include "rig/config/render_config.h"
-#include "rig/detector_bench/bench_runner.h"
-#include "rig/detector_bench/detector_registry.h"
-#include "rig/detector_bench/homography.h"
-#include "rig/detector_bench/pair_set.h"
-#include "rig/detector_bench/report_files.h"
-#include "rig/detector_bench/report_plots.h"
-#include "rig/detector_bench/table_rows.h"
-#include "rig/rng.h"
+#include "tools/detector_bench/bench_runner.h"
+#include "tools/detector_bench/detector_registry.h"
+#include "tools/detector_bench/homography.h"
+#include "tools/detector_bench/pair_set.h"
+#include "tools/detector_bench/report_files.h"
+#include "tools/detector_bench/report_plots.h"
+#include "tools/detector_bench/table_rows.h"
+#include "rig/base/rng.h"
 
 namespace boomerang::tools {
 
-namespace db = rig::detector_bench;
+namespace db = tools::detector_bench;
 
 namespace {
 

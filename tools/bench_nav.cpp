@@ -14,7 +14,7 @@
 #include "physics/truth.h"
 #include "rig/camera_task.h"
 #include "rig/config/scenario_config.h"
-#include "rig/rng.h"
+#include "rig/base/rng.h"
 
 namespace boomerang::tools {
 

@@ -11,7 +11,7 @@
 #include <thread>
 #include <vector>
 
-#include "rig/trials/trials_run.h"
+#include "tools/trials/trials_run.h"
 
 extern char** environ;
 
@@ -92,7 +92,7 @@ nlohmann::ordered_json RunBenchTrials(const BenchTrialsOptions& o) {
     out["runs"].push_back({{"case", c.name}, {"processes", c.processes.size()}, {"wall_s", wall},
                            {"trials_per_hour", rate.back()}});
   }
-  rig::MergeTrials({(tmp / "p1").string(), (tmp / "p2").string()}, (tmp / "pm").string());
+  trials::MergeTrials({(tmp / "p1").string(), (tmp / "p2").string()}, (tmp / "pm").string());
   out["trials_per_hour_1_job"] = rate[0];
   out["trials_per_hour_2_jobs"] = rate[1];
   out["scaling_efficiency"] = rate[1] / (2.0 * rate[0]);

@@ -14,7 +14,7 @@
 #include "nav/vision/camera_file.h"
 #include "nav/vision/chessboard.h"
 #include "render/input_error.h"
-#include "rig/calibration_target.h"
+#include "tools/calibration/calibration_target.h"
 #include "rig/config/render_config.h"
 
 namespace boomerang::tools {
@@ -139,13 +139,13 @@ int RunCalibrate(const CalibrateOptions& options, std::ostream& out, std::ostrea
       const render::CameraParams camera = rig::LoadCameraParams(options.synthetic);
       truth = std::make_unique<render::CameraModel>(camera);
       camera_name = std::filesystem::path(options.synthetic).stem().string();
-      rig::CalibrationTargetParams target_params;
+      CalibrationTargetParams target_params;
       target_params.cols = board.cols;
       target_params.rows = board.rows;
       target_params.square_m = board.square_m;
-      std::unique_ptr<rig::CalibrationTarget> target;
+      std::unique_ptr<CalibrationTarget> target;
       try {
-        target = std::make_unique<rig::CalibrationTarget>(camera, target_params);
+        target = std::make_unique<CalibrationTarget>(camera, target_params);
       } catch (const render::InputError&) {
         throw;
       } catch (const std::invalid_argument&) {

@@ -6,15 +6,12 @@
 #include <stdexcept>
 #include <string>
 
-#include "rig/config/config_node.h"
-#include "rig/rate.h"
+#include "rig/base/bad_input.h"
 #include <opencv2/core/utility.hpp>
 
-#include "nav/mapping/grid_map.h"
 #include "tools/bench_physics.h"
 #if BOOMERANG_WITH_EGL
 #include "render/data_path.h"
-#include "render/input_error.h"
 #include "tools/bench_detectors_command.h"
 #include "tools/bench_closed_loop.h"
 #include "tools/bench_nav.h"
@@ -201,18 +198,7 @@ int main(int argc, char** argv) {
       std::printf("%s\n", MainScenario().c_str());
       return 0;
     }
-  } catch (const boomerang::rig::ConfigError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return kBadInput;
-  } catch (const boomerang::rig::RateError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return kBadInput;
-#if BOOMERANG_WITH_EGL
-  } catch (const boomerang::render::InputError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return kBadInput;
-#endif
-  } catch (const boomerang::nav::MapFileError& e) {
+  } catch (const boomerang::BadInput& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return kBadInput;
   } catch (const std::invalid_argument& e) {

@@ -6,7 +6,7 @@
 
 #include "render/egl_context.h"
 #include "rig/config/config_node.h"
-#include "rig/trials/trials_run.h"
+#include "tools/trials/trials_run.h"
 #include "tools/trials_mpi.h"
 
 namespace boomerang::tools {
@@ -29,7 +29,7 @@ int RunTrialsCommand(const TrialsOptions& o, const std::string& program) {
   // LP_NUM_THREADS=1 every job's frames queue for one shared thread (2 jobs: efficiency
   // 0.74 against 0.96). Set before EGL starts; LP_NUM_THREADS in the environment wins.
   if (std::getenv("LP_NUM_THREADS") == nullptr) render::SetSoftwareRasterizerThreads(0);
-  rig::TrialsRunOptions run;
+  trials::TrialsRunOptions run;
   run.run.scenario_path = o.scenario;
   run.run.overrides = o.overrides;
   run.run.seed = o.seed;
@@ -45,7 +45,7 @@ int RunTrialsCommand(const TrialsOptions& o, const std::string& program) {
     if (!o.shard.empty()) throw rig::ConfigError("--shard", 0, "shard", "use either mpirun or --shard, not both");
     return RunTrialsMpi(run);
   }
-  const rig::TrialsRunStats stats = rig::RunTrialsPart(run);
+  const trials::TrialsRunStats stats = trials::RunTrialsPart(run);
   if (!o.quiet) {
     std::fprintf(stderr, "%d trials run (%d kept from before), %d failed, %.1f s; %s/summary.json\n", stats.to_run,
                  stats.kept, stats.failures, stats.wall_s, o.out_dir.c_str());
@@ -54,7 +54,7 @@ int RunTrialsCommand(const TrialsOptions& o, const std::string& program) {
 }
 
 int RunTrialsMerge(const std::vector<std::string>& dirs, const std::string& out_dir) {
-  const int missing = rig::MergeTrials(dirs, out_dir);
+  const int missing = trials::MergeTrials(dirs, out_dir);
   if (missing > 0) std::fprintf(stderr, "trials-merge: %d trials missing from the parts (see summary.json)\n", missing);
   return 0;
 }

@@ -46,7 +46,7 @@ std::vector<std::string> GatherText(const std::string& mine, int rank, int size)
 }
 }  // namespace
 
-int RunTrialsMpi(rig::TrialsRunOptions o) {
+int RunTrialsMpi(trials::TrialsRunOptions o) {
   int provided = 0;
   MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
   int rank = 0, size = 1;
@@ -59,7 +59,7 @@ int RunTrialsMpi(rig::TrialsRunOptions o) {
     o.out_dir = out_dir + "/rank-" + std::to_string(rank);
     o.progress_label = "rank " + std::to_string(rank + 1) + "/" + std::to_string(size);
     std::vector<nlohmann::ordered_json> lines;
-    rig::RunTrialsPart(o, &lines);
+    trials::RunTrialsPart(o, &lines);
     std::string text;
     for (const auto& l : lines) {
       if (l["trial"].get<int>() < o.trials) text += l.dump() + "\n";
@@ -71,12 +71,12 @@ int RunTrialsMpi(rig::TrialsRunOptions o) {
         std::istringstream in(part);
         for (std::string line; std::getline(in, line);) all.push_back(nlohmann::ordered_json::parse(line));
       }
-      rig::TrialsRunOptions whole = o;
+      trials::TrialsRunOptions whole = o;
       whole.part_index = 0;
       whole.part_count = 1;
       whole.out_dir = out_dir;
-      rig::WriteTrialsOutputs(out_dir, rig::TrialsManifest(whole), std::move(all), nullptr);
-      nlohmann::ordered_json manifest = rig::TrialsManifest(whole);
+      trials::WriteTrialsOutputs(out_dir, trials::TrialsManifest(whole), std::move(all), nullptr);
+      nlohmann::ordered_json manifest = trials::TrialsManifest(whole);
       std::ofstream(out_dir + "/trials.json") << manifest.dump(2) << '\n';
       if (o.progress) std::fprintf(stderr, "rank 0: merged %d ranks into %s/results.jsonl\n", size, out_dir.c_str());
     }
@@ -93,7 +93,7 @@ int RunTrialsMpi(rig::TrialsRunOptions o) {
 
 #else
 
-int RunTrialsMpi(rig::TrialsRunOptions) {
+int RunTrialsMpi(trials::TrialsRunOptions) {
   throw rig::ConfigError("mpirun", 0, "trials",
                          "this boomerang was built without MPI (configure found no OpenMPI): run --shard I/K "
                          "per process and `boomerang trials-merge`, or rebuild with libopenmpi-dev installed");

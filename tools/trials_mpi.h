@@ -5,7 +5,7 @@
 // The ranks share no file system, only MPI. Built only where OpenMPI was found at
 // configure time (BOOMERANG_WITH_MPI); elsewhere an mpirun start is refused, rather than
 // K copies of the whole run writing over each other.
-#include "rig/trials/trials_run.h"
+#include "tools/trials/trials_run.h"
 
 namespace boomerang::tools {
 
@@ -15,6 +15,6 @@ struct MpiWorld {
 };
 
 // Runs `options` as this process's rank. Returns the exit code.
-int RunTrialsMpi(rig::TrialsRunOptions options);
+int RunTrialsMpi(trials::TrialsRunOptions options);
 
 }  // namespace boomerang::tools

@@ -8,4 +8,4 @@ boomerang_library(boomerang_nav_control
     stabiliser.cpp
     ptp_autopilot.cpp
     gain_profile.cpp
-  LINKS boomerang_msgs Eigen3::Eigen)
+  LINKS boomerang_base Eigen3::Eigen)

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "nav/control/ptp_autopilot.h"
-#include "nav/control/stabiliser.h"
+#include "nav/control/ptp_autopilot_params.h"
+#include "nav/control/stabiliser_params.h"
 
 namespace boomerang::nav {
 

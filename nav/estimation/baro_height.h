@@ -4,7 +4,7 @@
 // z = 0 at take-off whatever the weather's sea-level pressure or the field elevation.
 #include <cstdint>
 
-#include "rig/msgs/sensors.h"
+#include "rig/base/msgs/sensors.h"
 
 namespace boomerang::nav {
 

@@ -6,7 +6,7 @@
 #include <Eigen/Geometry>
 #include <array>
 
-#include "rig/msgs/time.h"
+#include "rig/base/msgs/time.h"
 
 namespace boomerang::nav {
 

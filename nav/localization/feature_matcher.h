@@ -10,17 +10,9 @@
 
 #include "nav/mapping/grid_map.h"
 #include "nav/vision/ground_feature.h"
+#include "nav/localization/feature_matcher_params.h"
 
 namespace boomerang::nav {
-
-struct MatchParams {
-  // Candidates lie within this distance of the predicted ground position, m. (0, 500].
-  double gate_radius_m = 12.0;
-  // Best match differs by at most this many bits (of 256). [0, 256].
-  int max_hamming = 64;
-  // Lowe's ratio: best distance < ratio * second best. (0, 1]; 1 turns the test off.
-  double ratio = 0.8;
-};
 
 struct FeatureMatch {
   int query = 0;                                     // index into the frame's features

@@ -209,8 +209,8 @@ std::vector<MapPoint> GridMap::Query(const Eigen::Vector2d& center, double radiu
   return out;
 }
 
-GridMapStats GridMap::Stats() const {
-  GridMapStats s;
+msgs::MapStats GridMap::Stats() const {
+  msgs::MapStats s;
   s.cells = cells_.size();
   s.points = points_;
   // A std::map node holds three pointers and a colour besides the key and the vector.

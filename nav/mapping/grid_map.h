@@ -12,6 +12,10 @@
 #include <string>
 #include <vector>
 
+#include "rig/base/msgs/nav_report.h"
+#include "nav/mapping/grid_map_params.h"
+#include "rig/base/bad_input.h"
+
 namespace boomerang::nav {
 
 struct MapPoint {
@@ -25,28 +29,10 @@ struct MapPoint {
   std::uint32_t first_frame = 0;
 };
 
-struct GridMapParams {
-  // Side of a cell, m. (0, 10000].
-  double cell_size_m = 10.0;
-  // A new point merges with an existing one at most this far away, m. [0, cell_size_m].
-  double merge_radius_m = 1.0;
-  // ... and whose descriptor differs by at most this many bits. [0, 256].
-  int merge_max_hamming = 40;
-  // Most points per cell; beyond it the weakest (fewest times seen, then lowest
-  // strength) is dropped. [1, 1000000].
-  int max_points_per_cell = 200;
-};
-
-struct GridMapStats {
-  std::size_t cells = 0;
-  std::size_t points = 0;
-  std::size_t bytes = 0;  // memory held by cells and points (estimate)
-};
-
 // A map file that cannot be read: names the file and what is wrong with it.
-class MapFileError : public std::runtime_error {
+class MapFileError : public BadInput {
  public:
-  using std::runtime_error::runtime_error;
+  using BadInput::BadInput;
 };
 
 class GridMap {
@@ -74,7 +60,7 @@ class GridMap {
   void Query(const Eigen::Vector2d& center, double radius_m, std::vector<MapPoint>& out) const;
 
   CellKey KeyOf(const Eigen::Vector2d& p_W) const;
-  GridMapStats Stats() const;
+  msgs::MapStats Stats() const;
   const std::map<CellKey, std::vector<MapPoint>>& cells() const { return cells_; }
   const GridMapParams& params() const { return params_; }
 

@@ -1,3 +1,3 @@
 boomerang_library(boomerang_nav_mission
   SOURCES mission.cpp
-  LINKS boomerang_msgs Eigen3::Eigen)
+  LINKS boomerang_base Eigen3::Eigen)

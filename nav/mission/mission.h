@@ -7,18 +7,12 @@
 #include <vector>
 
 #include "nav/mission/mission_params.h"
-#include "rig/msgs/estimate.h"
-#include "rig/msgs/status.h"
-#include "rig/msgs/time.h"
+#include "rig/base/msgs/estimate.h"
+#include "rig/base/msgs/nav_report.h"
+#include "rig/base/msgs/status.h"
+#include "rig/base/msgs/time.h"
 
 namespace boomerang::nav {
-
-struct MissionEvent {
-  msgs::TimeNs t = 0;
-  msgs::NavState from = msgs::NavState::kIdle;
-  msgs::NavState to = msgs::NavState::kIdle;
-  std::string reason;
-};
 
 struct LinkState {
   bool gps_fix = false;
@@ -57,7 +51,7 @@ class Mission {
 
   const MissionOutput& output() const { return out_; }
   msgs::NavState state() const { return out_.state; }
-  const std::vector<MissionEvent>& events() const { return events_; }
+  const std::vector<msgs::MissionEvent>& events() const { return events_; }
   bool jammed() const { return jammed_; }
   // Index of the route waypoint being flown to (route.size() once past the route).
   std::size_t waypoint_index() const { return waypoint_; }
@@ -75,7 +69,7 @@ class Mission {
   MissionParams params_;
   MissionOutput out_;
   Eigen::Vector2d home_W_ = Eigen::Vector2d::Zero();
-  std::vector<MissionEvent> events_;
+  std::vector<msgs::MissionEvent> events_;
   std::size_t waypoint_ = 0;
   msgs::TimeNs start_t_ = 0;
   msgs::TimeNs reached_t_ = -1;        // when the current target was first reached, -1 = not yet

@@ -1,4 +1,5 @@
 #include "nav/vision/calibration.h"
+#include "nav/vision/camera_intrinsics_cv.h"
 
 #include <cmath>
 #include <opencv2/calib3d.hpp>
@@ -64,7 +65,7 @@ CalibrationResult Calibrate(const std::vector<CalibrationView>& views, cv::Size 
   }
 
   CameraIntrinsics& in = result.intrinsics;
-  in.image_size = image_size;
+  SetImageSize(in, image_size);
   for (int r = 0; r < 3; ++r) {
     for (int c = 0; c < 3; ++c) in.camera_matrix(r, c) = camera_matrix.at<double>(r, c);
   }

@@ -8,14 +8,15 @@
 #include <vector>
 
 #include "nav/vision/camera_intrinsics.h"
+#include "rig/base/bad_input.h"
 
 namespace boomerang::nav {
 
 // Calibration impossible from the input (too few views, mismatched points). The CLI maps
 // it to exit code 2.
-class CalibrationError : public std::runtime_error {
+class CalibrationError : public BadInput {
  public:
-  using std::runtime_error::runtime_error;
+  using BadInput::BadInput;
 };
 
 struct CalibrationParams {

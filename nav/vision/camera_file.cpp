@@ -1,4 +1,5 @@
 #include "nav/vision/camera_file.h"
+#include "nav/vision/camera_intrinsics_cv.h"
 
 #include <array>
 #include <charconv>
@@ -42,10 +43,10 @@ void WriteCameraFile(const std::string& path, const CameraFile& file) {
   try {
     cv::FileStorage fs(path, cv::FileStorage::WRITE | cv::FileStorage::FORMAT_YAML);
     if (!fs.isOpened()) throw CameraFileError(path + ": cannot write the camera file");
-    fs << "image_width" << in.image_size.width;
-    fs << "image_height" << in.image_size.height;
-    fs << "camera_matrix" << cv::Mat(in.camera_matrix);
-    fs << "distortion_coefficients" << cv::Mat(in.distortion).reshape(1, 1);
+    fs << "image_width" << in.width;
+    fs << "image_height" << in.height;
+    fs << "camera_matrix" << cv::Mat(CvCameraMatrix(in));
+    fs << "distortion_coefficients" << cv::Mat(CvDistortion(in)).reshape(1, 1);
     fs << "rms" << file.rms_px;
     fs << "views" << file.views;
   } catch (const cv::Exception& e) {
@@ -72,8 +73,8 @@ CameraFile ReadCameraFile(const std::string& path) {
   try {
     const cv::FileNode w = node("image_width"), h = node("image_height");
     if (!w.isInt() || !h.isInt()) throw CameraFileError(path + ": image_width and image_height must be integers");
-    in.image_size = cv::Size(static_cast<int>(w), static_cast<int>(h));
-    if (in.image_size.width <= 0 || in.image_size.height <= 0) {
+    SetImageSize(in, cv::Size(static_cast<int>(w), static_cast<int>(h)));
+    if (in.width <= 0 || in.height <= 0) {
       throw CameraFileError(path + ": image_width and image_height must be positive");
     }
     cv::Mat k, d;
@@ -95,24 +96,24 @@ CameraFile ReadCameraFile(const std::string& path) {
   } catch (const cv::Exception& e) {
     throw CameraFileError(path + ": malformed camera file: " + e.what());
   }
-  if (!(in.fx() > 0.0) || !(in.fy() > 0.0) || !cv::checkRange(cv::Mat(in.camera_matrix)) ||
-      !cv::checkRange(cv::Mat(in.distortion))) {
+  if (!(in.fx() > 0.0) || !(in.fy() > 0.0) || !cv::checkRange(cv::Mat(CvCameraMatrix(in))) ||
+      !cv::checkRange(cv::Mat(CvDistortion(in)))) {
     throw CameraFileError(path + ": camera_matrix needs fx, fy > 0 and finite values");
   }
   return file;
 }
 
 std::string RosCameraInfoYaml(const CameraIntrinsics& in, const std::string& camera_name) {
-  const cv::Matx33d& k = in.camera_matrix;
+  const cv::Matx33d k = CvCameraMatrix(in);
   const double identity[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
   const double projection[12] = {k(0, 0), k(0, 1), k(0, 2), 0.0, k(1, 0), k(1, 1), k(1, 2), 0.0, 0.0, 0.0, 1.0, 0.0};
   std::string s;
-  s += "image_width: " + std::to_string(in.image_size.width) + "\n";
-  s += "image_height: " + std::to_string(in.image_size.height) + "\n";
+  s += "image_width: " + std::to_string(in.width) + "\n";
+  s += "image_height: " + std::to_string(in.height) + "\n";
   s += "camera_name: " + camera_name + "\n";
   s += Matrix("camera_matrix", 3, 3, k.val);
   s += "distortion_model: plumb_bob\n";
-  s += Matrix("distortion_coefficients", 1, 5, in.distortion.val);
+  s += Matrix("distortion_coefficients", 1, 5, CvDistortion(in).val);
   s += Matrix("rectification_matrix", 3, 3, identity);
   s += Matrix("projection_matrix", 3, 4, projection);
   return s;

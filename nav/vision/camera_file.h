@@ -18,13 +18,14 @@
 #include <string>
 
 #include "nav/vision/camera_intrinsics.h"
+#include "rig/base/bad_input.h"
 
 namespace boomerang::nav {
 
 // A camera file that is missing, unreadable or lacks a key; what() names the file and key.
-class CameraFileError : public std::runtime_error {
+class CameraFileError : public BadInput {
  public:
-  using std::runtime_error::runtime_error;
+  using BadInput::BadInput;
 };
 
 struct CameraFile {

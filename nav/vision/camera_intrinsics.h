@@ -1,15 +1,18 @@
 #pragma once
 // A calibrated camera: what calibration finds, the camera file stores and the
 // undistorter needs. OpenCV's conventions: pixel centres at integers, u right, v down,
-// Brown-Conrady distortion (k1, k2, p1, p2, k3) in normalised image coordinates.
-#include <opencv2/core.hpp>
+// Brown-Conrady distortion (k1, k2, p1, p2, k3) in normalised image coordinates. Plain
+// Eigen types, so a scenario can hold one without OpenCV; camera_intrinsics_cv.h gives
+// the OpenCV views the vision code calls OpenCV with.
+#include <Eigen/Core>
 
 namespace boomerang::nav {
 
 struct CameraIntrinsics {
-  cv::Size image_size;                                     // px, > 0
-  cv::Matx33d camera_matrix = cv::Matx33d::eye();          // [fx 0 cx; 0 fy cy; 0 0 1], px
-  cv::Vec<double, 5> distortion = cv::Vec<double, 5>::all(0.0);  // k1, k2, p1, p2, k3
+  int width = 0;   // px, > 0
+  int height = 0;  // px, > 0
+  Eigen::Matrix3d camera_matrix = Eigen::Matrix3d::Identity();       // [fx 0 cx; 0 fy cy; 0 0 1], px
+  Eigen::Matrix<double, 5, 1> distortion = Eigen::Matrix<double, 5, 1>::Zero();  // k1, k2, p1, p2, k3
 
   double fx() const { return camera_matrix(0, 0); }
   double fy() const { return camera_matrix(1, 1); }

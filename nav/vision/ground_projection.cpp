@@ -1,4 +1,5 @@
 #include "nav/vision/ground_projection.h"
+#include "nav/vision/camera_intrinsics_cv.h"
 
 #include <algorithm>
 #include <cmath>
@@ -36,7 +37,7 @@ void GroundProjector::PixelsToRays_C(const std::vector<cv::Point2f>& pixels,
   std::vector<cv::Point2d> in(pixels.begin(), pixels.end()), normalised;
   // Without distortion undistortPoints is exactly K^-1; with it, iterate to convergence
   // rather than OpenCV's default 5 steps.
-  cv::undistortPoints(in, normalised, cv::Mat(intrinsics_.camera_matrix), cv::Mat(intrinsics_.distortion),
+  cv::undistortPoints(in, normalised, cv::Mat(CvCameraMatrix(intrinsics_)), cv::Mat(CvDistortion(intrinsics_)),
                       cv::noArray(), cv::noArray(),
                       cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100, 1e-14));
   for (std::size_t i = 0; i < normalised.size(); ++i) {

@@ -15,16 +15,9 @@
 #include <vector>
 
 #include "nav/vision/camera_intrinsics.h"
+#include "nav/vision/ground_projection_params.h"
 
 namespace boomerang::nav {
-
-struct GroundProjectorParams {
-  // Rays must point at least this far below the horizon, rad, [0, pi/2). Near the
-  // horizon a tiny attitude error moves the ground point very far.
-  double min_depression_rad = 0.0;
-  // Camera position in the body frame (FLU), m.
-  Eigen::Vector3d p_BC = Eigen::Vector3d::Zero();
-};
 
 class GroundProjector {
  public:

@@ -5,19 +5,10 @@
 #include <opencv2/core.hpp>
 
 #include "nav/vision/camera_intrinsics.h"
-#include "rig/msgs/image.h"
+#include "rig/base/msgs/image.h"
+#include "nav/vision/undistorter_params.h"
 
 namespace boomerang::nav {
-
-struct UndistorterParams {
-  // Camera matrix of the undistorted frame. < 0: the calibrated one, K (straight lines
-  // straight, the same scale at the centre; the corners of a barrel-distorted frame are
-  // cropped). [0, 1]: cv::getOptimalNewCameraMatrix's alpha (0 only valid pixels, 1 every
-  // source pixel kept).
-  double alpha = -1.0;
-  // Grey level for output pixels whose source lies outside the frame. [0, 255].
-  int border_grey = 0;
-};
 
 // The camera matrix of the undistorted frame `params` ask for (see alpha). Throws
 // std::invalid_argument for params out of range or an image size of 0. Undistorter uses

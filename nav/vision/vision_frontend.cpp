@@ -1,4 +1,5 @@
 #include "nav/vision/vision_frontend.h"
+#include "nav/vision/camera_intrinsics_cv.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -8,8 +9,8 @@ namespace boomerang::nav {
 namespace {
 CameraIntrinsics Pinhole(const CameraIntrinsics& calibrated, const cv::Matx33d& new_camera_matrix) {
   CameraIntrinsics out;
-  out.image_size = calibrated.image_size;
-  out.camera_matrix = new_camera_matrix;
+  SetImageSize(out, CvImageSize(calibrated));
+  SetCameraMatrix(out, new_camera_matrix);
   return out;
 }
 
@@ -34,7 +35,7 @@ VisionFrontend::VisionFrontend(const CameraIntrinsics& intrinsics, const VisionF
   if (params_.undistort_mode == UndistortMode::kFrame) {
     undistorter_.emplace(intrinsics, params.undistort);
   } else {
-    keypoint_undistorter_.emplace(intrinsics, undistorted_.camera_matrix, FeatureDetector::kBorderPx);
+    keypoint_undistorter_.emplace(intrinsics, CvCameraMatrix(undistorted_), FeatureDetector::kBorderPx);
   }
   if (params_.clahe_clip_limit > 0.0) {
     clahe_ = cv::createCLAHE(params_.clahe_clip_limit, cv::Size(params_.clahe_tiles, params_.clahe_tiles));

@@ -11,4 +11,4 @@ boomerang_library(boomerang_sensors
     jammer.cpp
     magnetometer.cpp
     rc_link.cpp
-  LINKS boomerang_msgs boomerang_rng Eigen3::Eigen)
+  LINKS boomerang_base Eigen3::Eigen)

@@ -3,8 +3,8 @@
 // plus a constant offset, a slow random-walk drift and white noise, reported as whole
 // pascals (UInt32, as /drone/barometer in the paper's Table 3).
 #include "physics/truth.h"
-#include "rig/msgs/sensors.h"
-#include "rig/rng.h"
+#include "rig/base/msgs/sensors.h"
+#include "rig/base/rng.h"
 
 namespace boomerang::physics {
 

@@ -1,7 +1,7 @@
 #pragma once
 // A first-order Gauss-Markov process (an Ornstein-Uhlenbeck process sampled at a fixed
 // step): exponentially correlated noise, the usual model of slowly wandering GNSS errors.
-#include "rig/rng.h"
+#include "rig/base/rng.h"
 
 namespace boomerang::physics {
 

@@ -7,9 +7,9 @@
 
 #include "physics/sensors/gauss_markov.h"
 #include "physics/truth.h"
-#include "rig/msgs/sensors.h"
-#include "rig/msgs/time.h"
-#include "rig/rng.h"
+#include "rig/base/msgs/sensors.h"
+#include "rig/base/msgs/time.h"
+#include "rig/base/rng.h"
 
 namespace boomerang::physics {
 

@@ -5,7 +5,7 @@
 // camera's map, can tell. Pure and deterministic.
 #include <Eigen/Core>
 
-#include "rig/msgs/sensors.h"
+#include "rig/base/msgs/sensors.h"
 
 namespace boomerang::physics {
 

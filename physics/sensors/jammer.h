@@ -8,7 +8,7 @@
 #include <Eigen/Core>
 #include <limits>
 
-#include "rig/msgs/time.h"
+#include "rig/base/msgs/time.h"
 
 namespace boomerang::physics {
 

@@ -5,8 +5,8 @@
 #include <Eigen/Core>
 
 #include "physics/truth.h"
-#include "rig/msgs/sensors.h"
-#include "rig/rng.h"
+#include "rig/base/msgs/sensors.h"
+#include "rig/base/rng.h"
 
 namespace boomerang::physics {
 

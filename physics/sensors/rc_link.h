@@ -3,7 +3,7 @@
 // link is up unless the jammer covers the vehicle; while it is down the receiver holds the
 // last switch position it received (a "hold" failsafe), and link_ok tells the autopilot.
 #include "physics/truth.h"
-#include "rig/msgs/sensors.h"
+#include "rig/base/msgs/sensors.h"
 
 namespace boomerang::physics {
 

@@ -27,7 +27,7 @@ std::string ToText(double v) {
 }  // namespace
 
 ConfigError::ConfigError(const std::string& file, int line, const std::string& key, const std::string& message)
-    : std::runtime_error(FormatError(file, line, key, message)), file_(file), line_(line), key_(key) {}
+    : BadInput(FormatError(file, line, key, message)), file_(file), line_(line), key_(key) {}
 
 ConfigNode ConfigNode::LoadFile(const std::string& path) {
   std::ifstream in(path);

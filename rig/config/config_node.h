@@ -13,9 +13,11 @@
 #include <string>
 #include <vector>
 
+#include "rig/base/bad_input.h"
+
 namespace boomerang::rig {
 
-class ConfigError : public std::runtime_error {
+class ConfigError : public BadInput {
  public:
   ConfigError(const std::string& file, int line, const std::string& key, const std::string& message);
   const std::string& file() const { return file_; }

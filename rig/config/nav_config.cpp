@@ -1,6 +1,7 @@
 // YAML -> nav Params: controller gains (on top of a profile), estimator, mission.
 #include <cmath>
 
+#include "nav/vision/feature_detector.h"
 #include "rig/config/scenario_config.h"
 
 namespace boomerang::rig {

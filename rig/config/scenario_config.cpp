@@ -11,6 +11,7 @@
 #endif
 #include "rig/config/render_config.h"
 #include "rig/rate.h"
+#include "nav/vision/camera_intrinsics_cv.h"
 
 namespace boomerang::rig {
 
@@ -151,8 +152,8 @@ void DeriveNavParams(Scenario& s) {
 #if BOOMERANG_WITH_EGL
   if (v.enabled) {
     const render::CameraModel model(s.camera.params);
-    v.camera.image_size = cv::Size(model.width(), model.height());
-    v.camera.camera_matrix = model.CameraMatrix();
+    SetImageSize(v.camera, cv::Size(model.width(), model.height()));
+    SetCameraMatrix(v.camera, model.CameraMatrix());
     // A calibration is never exact: the nav may be given a slightly wrong model.
     const CameraCalibrationError& err = s.camera.calibration_error;
     v.camera.camera_matrix(0, 0) *= err.focal_scale;
@@ -160,7 +161,7 @@ void DeriveNavParams(Scenario& s) {
     v.camera.camera_matrix(0, 2) += err.principal_point_px.x();
     v.camera.camera_matrix(1, 2) += err.principal_point_px.y();
     const render::BrownConrady& k = model.distortion();
-    v.camera.distortion = cv::Vec<double, 5>(k.k1, k.k2, k.p1, k.p2, k.k3);
+    SetDistortion(v.camera, cv::Vec<double, 5>(k.k1, k.k2, k.p1, k.p2, k.k3));
     v.camera_rate_hz = s.camera.params.rate_hz;
     v.frontend.projection.p_BC = s.camera.params.p_BC;
     v.frontend.gimbal_level = s.camera.params.gimbal_level;
@@ -259,7 +260,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   ConfigNode record = root.Child("record");
   record.Get("rate_hz", s.record.rate_hz, Range::Positive());
   record.Finish();
-  root.Skip("trials");  // Monte Carlo variations: read by rig/trials, not part of one flight
+  root.Skip("trials");  // Monte Carlo variations: read by tools/trials, not part of one flight
   root.Finish();
 
   DeriveNavParams(s);

@@ -1,8 +1,9 @@
+add_subdirectory(base)
+
 boomerang_test(rig_tests
-  SOURCES rng_test.cpp config_node_test.cpp scheduler_test.cpp scenario_config_test.cpp trial_test.cpp
-  LINKS boomerang_rng boomerang_config boomerang_rig_core boomerang_rig
+  SOURCES config_node_test.cpp scheduler_test.cpp scenario_config_test.cpp trial_test.cpp
+  LINKS boomerang_config boomerang_rig_core boomerang_rig
   LABELS rig)
-include(${CMAKE_CURRENT_SOURCE_DIR}/calibration.cmake)
 
 # Replaces the global allocator to count allocations, so it gets a binary of its own.
 boomerang_test(rig_trial_alloc_tests
@@ -16,10 +17,4 @@ if(BOOMERANG_WITH_EGL)
     SOURCES return_home_test.cpp
     LINKS boomerang_rig boomerang_scenario
     LABELS mission)
-endif()
-add_subdirectory(detector_bench)
-
-# The Monte Carlo trials (their report links the renderer).
-if(BOOMERANG_WITH_EGL)
-  add_subdirectory(trials)
 endif()

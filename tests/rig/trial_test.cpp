@@ -97,7 +97,7 @@ TEST_CASE("In a 9 m/s wind the hover lands level within 1.5 s of touchdown", "[t
   const auto r = rig::Trial(s, 1).Run();
   REQUIRE(r.outcome == "landed");
   double descend_t = -1.0, landed_t = -1.0;
-  for (const nav::MissionEvent& e : r.events) {
+  for (const msgs::MissionEvent& e : r.events) {
     if (e.to == msgs::NavState::kDescend) descend_t = msgs::ToSeconds(e.t);
     if (e.to == msgs::NavState::kLanded) landed_t = msgs::ToSeconds(e.t);
   }

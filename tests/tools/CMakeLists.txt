@@ -1,3 +1,10 @@
+add_subdirectory(calibration)
+add_subdirectory(detector_bench)
+# The Monte Carlo trials (their report links the renderer).
+if(BOOMERANG_WITH_EGL)
+  add_subdirectory(trials)
+endif()
+
 # The command line, end to end: exit codes, messages, files, determinism.
 add_test(NAME cli_contract COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:boomerang> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_contract PROPERTIES LABELS tools)

@@ -1,5 +1,8 @@
 #include "nav/control/gain_profile.h"
 
+#include "nav/control/ptp_autopilot.h"
+#include "nav/control/stabiliser.h"
+
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>

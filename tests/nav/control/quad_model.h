@@ -8,8 +8,8 @@
 #include <cmath>
 
 #include "nav/control/mixer.h"
-#include "rig/msgs/control.h"
-#include "rig/msgs/estimate.h"
+#include "rig/base/msgs/control.h"
+#include "rig/base/msgs/estimate.h"
 
 namespace boomerang::nav::test {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "nav/estimation/isa.h"
-#include "rig/rng.h"
+#include "rig/base/rng.h"
 
 namespace boomerang::nav {
 namespace {

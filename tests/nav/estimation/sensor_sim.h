@@ -6,8 +6,8 @@
 #include <Eigen/Geometry>
 #include <functional>
 
-#include "rig/msgs/sensors.h"
-#include "rig/rng.h"
+#include "rig/base/msgs/sensors.h"
+#include "rig/base/rng.h"
 
 namespace boomerang::nav::test {
 

@@ -92,7 +92,7 @@ TEST_CASE("GridMap merges across a cell border and moves the point with its mean
   GridMap map;
   map.Insert(Point(9.8, 3.0, 7));
   CHECK(map.Insert(Point(10.4, 3.0, 7)) == GridMap::InsertResult::kMerged);
-  const GridMapStats s = map.Stats();
+  const msgs::MapStats s = map.Stats();
   CHECK(s.points == 1);
   CHECK(s.cells == 1);
   REQUIRE(map.cells().begin()->first == GridMap::CellKey{1, 0});

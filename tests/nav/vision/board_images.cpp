@@ -1,4 +1,5 @@
 #include "tests/nav/vision/board_images.h"
+#include "nav/vision/camera_intrinsics_cv.h"
 
 #include <cmath>
 #include <map>
@@ -9,9 +10,9 @@ namespace boomerang::nav::testing {
 
 CameraIntrinsics TestCamera() {
   CameraIntrinsics c;
-  c.image_size = cv::Size(320, 240);
-  c.camera_matrix = cv::Matx33d(270.0, 0.0, 159.5, 0.0, 270.0, 119.5, 0.0, 0.0, 1.0);
-  c.distortion = cv::Vec<double, 5>(-0.18, 0.05, 0.0005, -0.0003, 0.0);
+  SetImageSize(c, cv::Size(320, 240));
+  SetCameraMatrix(c, cv::Matx33d(270.0, 0.0, 159.5, 0.0, 270.0, 119.5, 0.0, 0.0, 1.0));
+  SetDistortion(c, cv::Vec<double, 5>(-0.18, 0.05, 0.0005, -0.0003, 0.0));
   return c;
 }
 
@@ -42,12 +43,14 @@ BoardPose LookAtBoard(const Board& board, double distance_m, double tilt_x, doub
 cv::Mat DrawBoard(const CameraIntrinsics& camera, const Board& board, const BoardPose& pose, bool distort,
                   int supersample) {
   const int kSub = supersample;
-  const cv::Size size = camera.image_size;
+  const cv::Size size = CvImageSize(camera);
   // The undistorted normalised ray of every sub-sample, solved once per camera.
   using Key = std::tuple<int, int, std::vector<double>, bool, int>;
   static std::map<Key, std::vector<cv::Point2f>> cache;
-  std::vector<double> key_values(camera.camera_matrix.val, camera.camera_matrix.val + 9);
-  key_values.insert(key_values.end(), camera.distortion.val, camera.distortion.val + 5);
+  const cv::Matx33d camera_k = CvCameraMatrix(camera);
+  const cv::Vec<double, 5> camera_d = CvDistortion(camera);
+  std::vector<double> key_values(camera_k.val, camera_k.val + 9);
+  key_values.insert(key_values.end(), camera_d.val, camera_d.val + 5);
   std::vector<cv::Point2f>& rays = cache[Key(size.width, size.height, key_values, distort, kSub)];
   if (rays.empty()) {
     std::vector<cv::Point2f> samples;
@@ -62,9 +65,9 @@ cv::Mat DrawBoard(const CameraIntrinsics& camera, const Board& board, const Boar
         }
       }
     }
-    const cv::Mat k(camera.camera_matrix);
+    const cv::Mat k(CvCameraMatrix(camera));
     if (distort) {
-      cv::undistortPoints(samples, rays, k, cv::Mat(camera.distortion), cv::noArray(), cv::noArray(),
+      cv::undistortPoints(samples, rays, k, cv::Mat(CvDistortion(camera)), cv::noArray(), cv::noArray(),
                           cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 20, 1e-10));
     } else {
       cv::undistortPoints(samples, rays, k, cv::noArray());
@@ -103,8 +106,8 @@ cv::Mat DrawBoard(const CameraIntrinsics& camera, const Board& board, const Boar
 std::vector<cv::Point2f> ProjectCorners(const CameraIntrinsics& camera, const Board& board, const BoardPose& pose,
                                         bool distort) {
   std::vector<cv::Point2f> px;
-  cv::projectPoints(BoardPoints(board), pose.rvec, pose.tvec, cv::Mat(camera.camera_matrix),
-                    distort ? cv::Mat(camera.distortion) : cv::Mat(), px);
+  cv::projectPoints(BoardPoints(board), pose.rvec, pose.tvec, cv::Mat(CvCameraMatrix(camera)),
+                    distort ? cv::Mat(CvDistortion(camera)) : cv::Mat(), px);
   return px;
 }
 

@@ -5,6 +5,7 @@
 #include <opencv2/calib3d.hpp>
 
 #include "tests/nav/vision/board_images.h"
+#include "nav/vision/camera_intrinsics_cv.h"
 
 namespace boomerang::nav {
 namespace {
@@ -39,7 +40,7 @@ std::vector<CalibrationView> ProjectedViews(const CameraIntrinsics& cam, double 
 TEST_CASE("Exact points: calibration recovers the camera", "[nav][vision][calibration]") {
   const CameraIntrinsics cam = testing::TestCamera();
   const auto views = ProjectedViews(cam, 0.0);
-  const CalibrationResult r = Calibrate(views, cam.image_size);
+  const CalibrationResult r = Calibrate(views, CvImageSize(cam));
   CHECK(r.rms_px < 1e-3);
   CHECK(r.views_used == 12);
   REQUIRE(r.per_view_rms_px.size() == 12);
@@ -52,13 +53,13 @@ TEST_CASE("Exact points: calibration recovers the camera", "[nav][vision][calibr
   CHECK(r.intrinsics.k2() == Approx(cam.k2()).epsilon(1e-3));
   CHECK(r.intrinsics.p1() == Approx(cam.p1()).margin(1e-6));
   CHECK(r.intrinsics.k3() == 0.0);  // held
-  CHECK(r.intrinsics.image_size == cam.image_size);
+  CHECK(CvImageSize(r.intrinsics) == CvImageSize(cam));
 }
 
 TEST_CASE("Noisy points: within the issue's tolerances, and deterministic", "[nav][vision][calibration]") {
   const CameraIntrinsics cam = testing::TestCamera();
   const auto views = ProjectedViews(cam, 0.2);
-  const CalibrationResult r = Calibrate(views, cam.image_size);
+  const CalibrationResult r = Calibrate(views, CvImageSize(cam));
   CHECK(r.rms_px < 0.2);
   CHECK(std::abs(r.intrinsics.fx() / cam.fx() - 1.0) < 0.003);
   CHECK(std::abs(r.intrinsics.fy() / cam.fy() - 1.0) < 0.003);
@@ -67,9 +68,9 @@ TEST_CASE("Noisy points: within the issue's tolerances, and deterministic", "[na
   CHECK(std::abs(r.intrinsics.k1() / cam.k1() - 1.0) < 0.03);
   CHECK(r.std_dev[0] > 0.0);
 
-  const CalibrationResult again = Calibrate(views, cam.image_size);
+  const CalibrationResult again = Calibrate(views, CvImageSize(cam));
   CHECK(again.rms_px == r.rms_px);
-  for (int i = 0; i < 9; ++i) CHECK(again.intrinsics.camera_matrix.val[i] == r.intrinsics.camera_matrix.val[i]);
+  for (int i = 0; i < 9; ++i) CHECK(CvCameraMatrix(again.intrinsics).val[i] == CvCameraMatrix(r.intrinsics).val[i]);
   for (int i = 0; i < 5; ++i) CHECK(again.intrinsics.distortion[i] == r.intrinsics.distortion[i]);
 }
 
@@ -78,12 +79,12 @@ TEST_CASE("Free k3 is estimated; fixed tangential holds p1 = p2 = 0", "[nav][vis
   const auto views = ProjectedViews(cam, 0.0);
   CalibrationParams p;
   p.fix_k3 = false;
-  const CalibrationResult free_k3 = Calibrate(views, cam.image_size, p);
+  const CalibrationResult free_k3 = Calibrate(views, CvImageSize(cam), p);
   CHECK_FALSE(free_k3.k3_fixed);
   CHECK(std::abs(free_k3.intrinsics.k3()) < 1e-2);  // truth 0, now estimated
   p = {};
   p.fix_tangential = true;
-  const CalibrationResult no_tangential = Calibrate(views, cam.image_size, p);
+  const CalibrationResult no_tangential = Calibrate(views, CvImageSize(cam), p);
   CHECK(no_tangential.intrinsics.p1() == 0.0);
   CHECK(no_tangential.intrinsics.p2() == 0.0);
   CHECK(no_tangential.rms_px > 1e-3);  // the truth has tangential terms
@@ -93,13 +94,13 @@ TEST_CASE("Calibration rejects what it cannot use", "[nav][vision][calibration]"
   const CameraIntrinsics cam = testing::TestCamera();
   auto views = ProjectedViews(cam, 0.0);
   std::vector<CalibrationView> two(views.begin(), views.begin() + 2);
-  CHECK_THROWS_AS(Calibrate(two, cam.image_size), CalibrationError);
+  CHECK_THROWS_AS(Calibrate(two, CvImageSize(cam)), CalibrationError);
   CHECK_THROWS_AS(Calibrate(views, cv::Size(0, 240)), CalibrationError);
   views[1].image_points.pop_back();
-  CHECK_THROWS_AS(Calibrate(views, cam.image_size), CalibrationError);
+  CHECK_THROWS_AS(Calibrate(views, CvImageSize(cam)), CalibrationError);
   CalibrationParams bad;
   bad.max_iterations = 0;
-  CHECK_THROWS_AS(Calibrate(ProjectedViews(cam, 0.0), cam.image_size, bad), std::invalid_argument);
+  CHECK_THROWS_AS(Calibrate(ProjectedViews(cam, 0.0), CvImageSize(cam), bad), std::invalid_argument);
 }
 
 }  // namespace boomerang::nav

@@ -6,6 +6,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "tests/nav/vision/board_images.h"
+#include "nav/vision/camera_intrinsics_cv.h"
 
 namespace boomerang::nav {
 namespace {
@@ -21,7 +22,7 @@ CameraIntrinsics Odd() {
   c.camera_matrix(0, 0) = 270.123456789012345;
   c.camera_matrix(1, 1) = 269.987654321;
   c.camera_matrix(0, 2) = 160.1 / 3.0;
-  c.distortion = cv::Vec<double, 5>(-0.1812345678901, 0.0512, 1.0 / 3000.0, -2e-4 / 3.0, 1e-3 / 7.0);
+  SetDistortion(c, cv::Vec<double, 5>(-0.1812345678901, 0.0512, 1.0 / 3000.0, -2e-4 / 3.0, 1e-3 / 7.0));
   return c;
 }
 
@@ -32,8 +33,8 @@ TEST_CASE("Camera file round-trips exactly", "[nav][vision][camera_file]") {
   CameraFile f{Odd(), 0.0612345, 23};
   WriteCameraFile(path, f);
   const CameraFile back = ReadCameraFile(path);
-  CHECK(back.intrinsics.image_size == f.intrinsics.image_size);
-  for (int i = 0; i < 9; ++i) CHECK(back.intrinsics.camera_matrix.val[i] == f.intrinsics.camera_matrix.val[i]);
+  CHECK(CvImageSize(back.intrinsics) == CvImageSize(f.intrinsics));
+  for (int i = 0; i < 9; ++i) CHECK(CvCameraMatrix(back.intrinsics).val[i] == CvCameraMatrix(f.intrinsics).val[i]);
   for (int i = 0; i < 5; ++i) CHECK(back.intrinsics.distortion[i] == f.intrinsics.distortion[i]);
   CHECK(back.rms_px == f.rms_px);
   CHECK(back.views == 23);
@@ -65,7 +66,7 @@ TEST_CASE("ROS camera_info layout", "[nav][vision][camera_file]") {
   CHECK(y["camera_matrix"]["cols"].as<int>() == 3);
   const auto k = y["camera_matrix"]["data"].as<std::vector<double>>();
   REQUIRE(k.size() == 9);
-  for (int i = 0; i < 9; ++i) CHECK(k[static_cast<std::size_t>(i)] == c.camera_matrix.val[i]);
+  for (int i = 0; i < 9; ++i) CHECK(k[static_cast<std::size_t>(i)] == CvCameraMatrix(c).val[i]);
   const auto d = y["distortion_coefficients"]["data"].as<std::vector<double>>();
   REQUIRE(d.size() == 5);
   for (int i = 0; i < 5; ++i) CHECK(d[static_cast<std::size_t>(i)] == c.distortion[i]);

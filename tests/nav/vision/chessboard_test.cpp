@@ -5,6 +5,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "tests/nav/vision/board_images.h"
+#include "nav/vision/camera_intrinsics_cv.h"
 
 namespace boomerang::nav {
 namespace {
@@ -84,8 +85,8 @@ TEST_CASE("Corners found to sub-pixel accuracy in a drawn view", "[nav][vision][
     ChessboardParams p = ParamsFor(board);
     p.max_detect_side_px = 320;
     CameraIntrinsics big = cam;
-    big.image_size = cv::Size(480, 360);
-    big.camera_matrix = cv::Matx33d(405.0, 0.0, 239.5, 0.0, 405.0, 179.5, 0.0, 0.0, 1.0);
+    SetImageSize(big, cv::Size(480, 360));
+    SetCameraMatrix(big, cv::Matx33d(405.0, 0.0, 239.5, 0.0, 405.0, 179.5, 0.0, 0.0, 1.0));
     const cv::Mat big_image = testing::DrawBoard(big, board, pose, true, 2);
     const auto big_truth = testing::ProjectCorners(big, board, pose, true);
     const auto c = FindChessboard(big_image, p);

@@ -1,4 +1,5 @@
 #include "nav/vision/ground_projection.h"
+#include "nav/vision/camera_intrinsics_cv.h"
 
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -10,8 +11,8 @@ namespace {
 
 CameraIntrinsics Pinhole() {
   CameraIntrinsics k;
-  k.image_size = {640, 480};
-  k.camera_matrix = cv::Matx33d(500.0, 0.0, 321.5, 0.0, 510.0, 238.25, 0.0, 0.0, 1.0);
+  SetImageSize(k, cv::Size(640, 480));
+  SetCameraMatrix(k, cv::Matx33d(500.0, 0.0, 321.5, 0.0, 510.0, 238.25, 0.0, 0.0, 1.0));
   return k;
 }
 
@@ -106,7 +107,7 @@ TEST_CASE("A tilted camera matches a brute-force ray-plane intersection", "[nav]
 
 TEST_CASE("GroundProjector undoes lens distortion", "[nav][vision][ground]") {
   CameraIntrinsics k = Pinhole();
-  k.distortion = cv::Vec<double, 5>(-0.28, 0.09, 0.0007, -0.0004, -0.012);
+  SetDistortion(k, cv::Vec<double, 5>(-0.28, 0.09, 0.0007, -0.0004, -0.012));
   const GroundProjector projector(k);
   const Eigen::Quaterniond q = Attitude(0.1, -0.15, 0.7);
   const Eigen::Vector3d p_WB(3.0, -4.0, 80.0);
@@ -126,7 +127,7 @@ TEST_CASE("GroundProjector undoes lens distortion", "[nav][vision][ground]") {
     for (double y = -30; y <= 30; y += 15) world.emplace_back(p_WB.x() + x, p_WB.y() + y, 0.0);
   }
   std::vector<cv::Point2d> pixels;
-  cv::projectPoints(world, rvec, cv::Vec3d(t.x(), t.y(), t.z()), cv::Mat(k.camera_matrix), cv::Mat(k.distortion),
+  cv::projectPoints(world, rvec, cv::Vec3d(t.x(), t.y(), t.z()), cv::Mat(CvCameraMatrix(k)), cv::Mat(CvDistortion(k)),
                     pixels);
   std::vector<cv::Point2f> px(pixels.begin(), pixels.end());
   std::vector<std::optional<Eigen::Vector3d>> ground;

@@ -6,6 +6,7 @@
 
 #include "nav/vision/vision_frontend.h"
 #include "tests/nav/vision/test_cameras.h"
+#include "nav/vision/camera_intrinsics_cv.h"
 
 using namespace boomerang;
 using namespace boomerang::nav;
@@ -19,7 +20,7 @@ cv::Point2f Distort(const CameraIntrinsics& k, cv::Point2f u) {
   const cv::Point3f ray((u.x - k.cx()) / k.fx(), (u.y - k.cy()) / k.fy(), 1.0f);
   std::vector<cv::Point2f> out;
   cv::projectPoints(std::vector<cv::Point3f>{ray}, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0),
-                    cv::Mat(k.camera_matrix), cv::Mat(k.distortion), out);
+                    cv::Mat(CvCameraMatrix(k)), cv::Mat(CvDistortion(k)), out);
   return out[0];
 }
 
@@ -38,8 +39,8 @@ cv::Mat Barrelled(const CameraIntrinsics& k, const cv::Mat& pinhole) {
   for (int y = 0; y < pinhole.rows; ++y) {
     for (int x = 0; x < pinhole.cols; ++x) raw.emplace_back(x, y);
   }
-  cv::undistortPoints(raw, und, cv::Mat(k.camera_matrix), cv::Mat(k.distortion), cv::noArray(),
-                      cv::Mat(k.camera_matrix), cv::TermCriteria(cv::TermCriteria::COUNT, 50, 0));
+  cv::undistortPoints(raw, und, cv::Mat(CvCameraMatrix(k)), cv::Mat(CvDistortion(k)), cv::noArray(),
+                      cv::Mat(CvCameraMatrix(k)), cv::TermCriteria(cv::TermCriteria::COUNT, 50, 0));
   cv::Mat map(pinhole.size(), CV_32FC2, und.data());
   cv::Mat out;
   cv::remap(pinhole, out, map, cv::Mat(), cv::INTER_CUBIC, cv::BORDER_REFLECT);
@@ -49,7 +50,7 @@ cv::Mat Barrelled(const CameraIntrinsics& k, const cv::Mat& pinhole) {
 
 TEST_CASE("Keypoint undistortion inverts the lens model to a thousandth of a pixel", "[nav][vision]") {
   const CameraIntrinsics k = Barrel640();
-  KeypointUndistorter u(k, k.camera_matrix, FeatureDetector::kBorderPx);
+  KeypointUndistorter u(k, CvCameraMatrix(k), FeatureDetector::kBorderPx);
   std::vector<cv::Point2f> truth, raw, back;
   for (float y = 40.0f; y <= 440.0f; y += 50.0f) {
     for (float x = 40.0f; x <= 600.0f; x += 70.0f) {
@@ -70,9 +71,9 @@ TEST_CASE("Keypoint undistortion inverts the lens model to a thousandth of a pix
 TEST_CASE("The detection mask is the undistorted frame's field of view less the margin", "[nav][vision]") {
   const CameraIntrinsics k = Barrel640();
   const int margin = FeatureDetector::kBorderPx;
-  KeypointUndistorter u(k, k.camera_matrix, margin);
+  KeypointUndistorter u(k, CvCameraMatrix(k), margin);
   const cv::Mat& m = u.mask();
-  REQUIRE(m.size() == k.image_size);
+  REQUIRE(m.size() == CvImageSize(k));
   REQUIRE(m.type() == CV_8UC1);
   CHECK(m.at<std::uint8_t>(240, 320) == 255);
   // A barrel squeezes the edge: the raw corner is outside the pinhole frame (same K).

@@ -6,6 +6,7 @@
 
 #include "nav/vision/chessboard.h"
 #include "tests/nav/vision/board_images.h"
+#include "nav/vision/camera_intrinsics_cv.h"
 
 namespace boomerang::nav {
 namespace {
@@ -72,7 +73,7 @@ TEST_CASE("Undistortion straightens a distorted board", "[nav][vision][undistort
 
 TEST_CASE("Undistorter: alpha and bad input", "[nav][vision][undistorter]") {
   const CameraIntrinsics cam = testing::TestCamera();
-  CHECK(Undistorter(cam).new_camera_matrix() == cam.camera_matrix);
+  CHECK(Undistorter(cam).new_camera_matrix() == CvCameraMatrix(cam));
   UndistorterParams p;
   p.alpha = 1.0;
   // Barrel: keeping every source pixel needs a shorter focal length.
@@ -83,7 +84,7 @@ TEST_CASE("Undistorter: alpha and bad input", "[nav][vision][undistorter]") {
   msgs::Image wrong{0, cv::Mat(100, 100, CV_8UC3, cv::Scalar::all(0))};
   CHECK_THROWS_AS(u.Undistort(wrong), std::invalid_argument);
   CameraIntrinsics zero = cam;
-  zero.image_size = cv::Size(0, 0);
+  SetImageSize(zero, cv::Size(0, 0));
   CHECK_THROWS_AS(Undistorter(zero), std::invalid_argument);
 }
 

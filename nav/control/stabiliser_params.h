@@ -1,0 +1,40 @@
+#pragma once
+// The stabiliser's nine PIDs, their units and the mixer (nav/control/stabiliser.h).
+#include "nav/control/mixer_params.h"
+#include "nav/control/pid_params.h"
+
+namespace boomerang::nav {
+
+struct StabiliserParams {
+  PidParams roll_angle;       // in: roll (angle units), out: roll-rate setpoint (rate units)
+  PidParams roll_rate;        // in: roll rate (rate units), out: roll command (see attitude_output_scale)
+  PidParams pitch_angle;
+  PidParams pitch_rate;
+  PidParams yaw_angle;        // the yaw error is wrapped to (-pi, pi] before scaling
+  PidParams yaw_rate;
+  PidParams height_position;  // in: height (height units), out: climb-speed setpoint (speed units)
+  PidParams height_speed;     // in: climb speed (speed units), out: vertical-accel setpoint (accel units)
+  PidParams height_accel;     // in: vertical accel (accel units), out: collective (see collective_output_scale)
+  double rate_hz = 250.0;     // Update rate, Hz, (0, 10000]; the rig calls Update at this rate, dt = 1/rate_hz
+  // Feed-forward base power, 0..1: the power at which the four motors hold the weight.
+  // The collective from the acceleration loop is added to it.
+  double hover_power = 0.70710678118654752;
+  double angle_scale = 1.0;   // angle-loop input units per rad (> 0); 180/pi for degrees
+  double rate_scale = 1.0;    // rate-loop input units per rad/s (> 0)
+  double height_scale = 1.0;  // height-loop input units per m (> 0)
+  double speed_scale = 1.0;   // speed-loop input units per m/s (> 0)
+  double accel_scale = 1.0;   // accel-loop input units per m/s^2 (> 0)
+  // Added to the accel-loop output: this times the accel setpoint (accel-loop output per
+  // accel input unit, >= 0). 0 = pure feedback (the paper).
+  double height_accel_feedforward = 0.0;
+  // additive mixer: motor power per rate-loop output unit; wrench mixer: N m per unit. > 0
+  double attitude_output_scale = 1.0;
+  // additive mixer: motor power per accel-loop output unit; wrench mixer: m/s^2 of
+  // vertical acceleration per unit (thrust = hover thrust * (g + a) / g). > 0
+  double collective_output_scale = 1.0;
+  double max_tilt_rad = 0.6;      // roll and pitch commands are clamped to +-this, (0, pi/2)
+  bool tilt_compensation = true;  // scale the collective by 1/cos(tilt) (tilt capped at 60 deg)
+  MixerParams mixer;
+};
+
+}  // namespace boomerang::nav

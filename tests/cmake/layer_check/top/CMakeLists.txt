@@ -1,0 +1,2 @@
+add_library(boomerang_top INTERFACE)
+target_link_libraries(boomerang_top INTERFACE boomerang_bottom)

@@ -1,0 +1,109 @@
+#include "tools/trials/trials_config.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "rig/config/config_node.h"
+
+namespace boomerang::tools::trials {
+
+const std::vector<std::string>& TrialVariableNames() {
+  static const std::vector<std::string> names = {
+      "wind_speed_mps",     "wind_direction_deg", "gust_w20_mps",       "jammer_distance_m",
+      "jammer_bearing_deg", "cruise_altitude_m",  "route_rotation_deg", "sensor_noise_scale",
+      "sensor_bias_scale",  "camera_focal_error", "camera_cx_error_px", "camera_cy_error_px",
+      "brightness",         "contrast",           "world",              "world_seed"};
+  return names;
+}
+
+namespace {
+
+// Values each variable may take: what the scenario keys it sets accept.
+rig::Range RangeOf(const std::string& name) {
+  if (name == "wind_speed_mps") return rig::Range::Between(0, 60);
+  if (name == "wind_direction_deg" || name == "jammer_bearing_deg" || name == "route_rotation_deg") {
+    return rig::Range::Between(-360, 360);
+  }
+  if (name == "gust_w20_mps") return rig::Range::Between(0, 40);
+  if (name == "jammer_distance_m") return rig::Range::Between(1, 1e5);
+  if (name == "cruise_altitude_m") return rig::Range::Between(5, 2000);
+  if (name == "sensor_noise_scale" || name == "sensor_bias_scale") return rig::Range::Between(0, 100);
+  if (name == "camera_focal_error") return rig::Range::Between(-0.5, 1.0);
+  if (name == "camera_cx_error_px" || name == "camera_cy_error_px") return rig::Range::Between(-1000, 1000);
+  if (name == "brightness") return rig::Range::Between(1e-3, 16);
+  if (name == "contrast") return rig::Range::Between(1e-3, 4);
+  if (name == "world_seed") return rig::Range::Between(0, 9.0e15);  // whole numbers a double holds exactly
+  return {};
+}
+
+TrialVariable BindVariable(rig::ConfigNode& vary, const std::string& name) {
+  rig::ConfigNode n = vary.Child(name);
+  TrialVariable v;
+  v.name = name;
+  const bool range = n.Has("range"), list = n.Has("list");
+  if (range == list) n.Fail("", "give either range: [min, max] or list: [...]");
+  if (range) {
+    if (name == "world") n.Fail("range", "world takes a list of world files");
+    std::vector<double> r;
+    n.Get("range", r, RangeOf(name));
+    if (r.size() != 2) n.Fail("range", "expected [min, max]");
+    if (!(r[0] <= r[1])) n.Fail("range", "min must not exceed max");
+    if (name == "world_seed" && (r[0] != std::floor(r[0]) || r[1] != std::floor(r[1]))) {
+      n.Fail("range", "world seeds are whole numbers");
+    }
+    v.kind = TrialVariable::Kind::kRange;
+    v.min = r[0];
+    v.max = r[1];
+  } else {
+    v.kind = TrialVariable::Kind::kList;
+    const YAML::Node items = n.yaml()["list"];
+    if (!items.IsSequence() || items.size() == 0) n.Fail("list", "expected a non-empty list");
+    for (const YAML::Node& item : items) {
+      if (!item.IsScalar()) n.Fail("list", "list items must be scalars");
+      v.items.push_back(item.Scalar());
+    }
+    if (name != "world") {  // numeric lists: check each value like a range end
+      std::vector<double> values;
+      n.Get("list", values, RangeOf(name));
+    } else {
+      n.Skip("list");
+    }
+  }
+  n.Finish();
+  return v;
+}
+
+}  // namespace
+
+TrialsParams LoadTrialsParams(const std::string& scenario_path, const std::vector<std::string>& overrides) {
+  rig::ConfigNode root = rig::ConfigNode::LoadFile(scenario_path);
+  for (const auto& o : overrides) root.ApplyOverride(o);
+  TrialsParams p;
+  rig::ConfigNode t = root.Child("trials");
+  t.Get("success_radius_m", p.success_radius_m, rig::Range::Positive());
+  t.Get("fly_away_m", p.fly_away_m, rig::Range::Positive());
+  t.Get("route_beyond_jammer_m", p.route_beyond_jammer_m, rig::Range::NonNegative());
+  t.Get("wall_timeout_s", p.wall_timeout_s, rig::Range::NonNegative());
+  t.Get("report_parameter", p.report_parameter);
+  rig::ConfigNode vary = t.Child("vary");
+  const std::vector<std::string>& names = TrialVariableNames();
+  if (vary.yaml().IsMap()) {
+    for (auto it = vary.yaml().begin(); it != vary.yaml().end(); ++it) {
+      const std::string key = it->first.Scalar();
+      if (std::find(names.begin(), names.end(), key) == names.end()) vary.Fail(key, "not a trial variable");
+    }
+  }
+  for (const std::string& name : names) {
+    if (vary.Has(name)) p.vary.push_back(BindVariable(vary, name));
+  }
+  vary.Finish();
+  if (!p.report_parameter.empty()) {
+    const bool varied = std::any_of(p.vary.begin(), p.vary.end(),
+                                    [&](const TrialVariable& v) { return v.name == p.report_parameter; });
+    if (!varied || p.report_parameter == "world") t.Fail("report_parameter", "must name a varied numeric variable");
+  }
+  t.Finish();
+  return p;
+}
+
+}  // namespace boomerang::tools::trials
