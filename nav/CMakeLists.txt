@@ -1,5 +1,6 @@
-# nav: what runs on the drone. It links boomerang_base only — never physics or render —
-# so a nav source that includes truth fails to build (tests/nav/link_check verifies it).
+# nav: what runs on the drone. It links boomerang_base only, never physics, render or the
+# rig: boomerang_check_layer fails the configure step otherwise, and the nav_sees_no_truth
+# test checks the includes.
 add_subdirectory(control)
 add_subdirectory(estimation)
 add_subdirectory(localization)

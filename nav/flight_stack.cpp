@@ -8,7 +8,7 @@
 namespace boomerang::nav {
 
 FlightStack::FlightStack(const FlightStackParams& params)
-    : params_(params),
+    : params_((ValidateParams("nav", params), params)),
       estimator_(params.estimator),
       mission_(params.mission),
       autopilot_(params.gains.autopilot),
@@ -16,7 +16,8 @@ FlightStack::FlightStack(const FlightStackParams& params)
   const double ratio = params.imu_rate_hz / params.filter_rate_hz;
   imu_per_filter_step_ = static_cast<int>(std::lround(ratio));
   if (imu_per_filter_step_ < 1 || std::abs(ratio - imu_per_filter_step_) > 1e-9) {
-    throw std::invalid_argument("filter_rate_hz must divide the IMU rate");
+    throw ParamError("nav.filter_rate_hz = " + Range::Text(params.filter_rate_hz) + ": must divide the IMU rate (" +
+                     Range::Text(params.imu_rate_hz) + " Hz)");
   }
   if (params.vision.enabled) vision_ = std::make_unique<VisualNavigation>(params.vision);
 }

@@ -12,18 +12,7 @@ double YawOf(const Eigen::Quaterniond& q) {
 }
 
 const VisualNavigationParams& Checked(const VisualNavigationParams& p) {
-  auto fail = [](const char* what) { throw std::invalid_argument(std::string("visual navigation: ") + what); };
-  if (!(p.camera_rate_hz > 0.0)) fail("camera_rate_hz must be > 0");
-  if (p.map_every_n_frames < 1 || p.map_every_n_frames > 1000) fail("map_every_n_frames must be in [1, 1000]");
-  if (!(p.min_map_height_m > 0.0)) fail("min_map_height_m must be > 0");
-  if (!(p.min_point_age_s >= 0.0)) fail("min_point_age_s must be >= 0");
-  if (p.check_every_n_frames < 1 || p.check_every_n_frames > 1000) fail("check_every_n_frames must be in [1, 1000]");
-  if (!(p.spoof_distance_m > 0.0)) fail("spoof_distance_m must be > 0");
-  if (p.spoof_confirm_fixes < 1 || p.spoof_confirm_fixes > 1000) fail("spoof_confirm_fixes must be in [1, 1000]");
-  if (p.spoof_confirm_rejections < 1 || p.spoof_confirm_rejections > 1000) {
-    fail("spoof_confirm_rejections must be in [1, 1000]");
-  }
-  if (p.reset_after_refusals < 1 || p.reset_after_refusals > 1000) fail("reset_after_refusals must be in [1, 1000]");
+  ValidateParams("vision", p);
   return p;
 }
 }  // namespace

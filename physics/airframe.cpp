@@ -4,17 +4,9 @@
 
 namespace boomerang::physics {
 
-std::string_view FrameLayoutName(FrameLayout layout) {
-  switch (layout) {
-    case FrameLayout::kQuadX: return "quad_x";
-  }
-  return "quad_x";
-}
+std::string_view FrameLayoutName(FrameLayout layout) { return NameOf(kFrameLayoutNames, layout); }
 
-std::optional<FrameLayout> FrameLayoutFromName(std::string_view name) {
-  if (name == "quad_x") return FrameLayout::kQuadX;
-  return std::nullopt;
-}
+std::optional<FrameLayout> FrameLayoutFromName(std::string_view name) { return ValueOf(kFrameLayoutNames, name); }
 
 MotorMounts MotorMountsFor(const AirframeParams& airframe) {
   const double a = airframe.arm_length_m * std::sqrt(0.5);  // the x and y offset on a 45 degree arm

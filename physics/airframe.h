@@ -17,6 +17,7 @@
 
 #include "physics/motor.h"
 #include "rig/base/msgs/control.h"
+#include "rig/base/params.h"
 
 namespace boomerang::physics {
 
@@ -24,6 +25,7 @@ enum class FrameLayout {
   kQuadX,  // the order above
 };
 
+inline const EnumNames<FrameLayout> kFrameLayoutNames = {{"quad_x", FrameLayout::kQuadX}};
 std::string_view FrameLayoutName(FrameLayout layout);  // "quad_x"
 std::optional<FrameLayout> FrameLayoutFromName(std::string_view name);
 
@@ -47,6 +49,25 @@ struct AirframeParams {
   double contact_friction = 0.8;  // landing gear friction coefficient (Bullet multiplies the ground's); [0, 10]
   double crash_speed_mps = 4.0;   // m/s, touching the ground faster than this (vertically) is a crash; > 0
   double crash_tilt_deg = 60.0;   // deg, tilting further than this while touching the ground is a crash; (0, 180]
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("mass_kg", mass_kg, "kg", Range::Positive());
+    a->Visit("inertia_kgm2", inertia_kgm2, "kg m^2", Range::Positive());
+    const Eigen::Vector3d& I = inertia_kgm2;
+    a->Check(I[0] <= I[1] + I[2] && I[1] <= I[2] + I[0] && I[2] <= I[0] + I[1], "inertia_kgm2",
+             "each moment must be at most the sum of the other two (the triangle inequality)");
+    a->Visit("arm_length_m", arm_length_m, "m", Range::Positive());
+    a->Visit("collision_box_m", collision_box_m, "m", Range::Positive());
+    a->Enum("layout", layout, kFrameLayoutNames);
+    a->Section("motor", motor);
+    a->Visit("linear_drag_n_per_mps", linear_drag_n_per_mps, "N/(m/s)", Range::NonNegative());
+    a->Visit("drag_area_m2", drag_area_m2, "m^2", Range::NonNegative());
+    a->Visit("drag_coefficient", drag_coefficient, "", Range::NonNegative());
+    a->Visit("contact_friction", contact_friction, "", Range::Between(0, 10));
+    a->Visit("crash_speed_mps", crash_speed_mps, "m/s", Range::Positive());
+    a->Visit("crash_tilt_deg", crash_tilt_deg, "deg", Range::Above(0, 180));
+  }
 };
 
 // Where a motor sits and which way it spins.

@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 
 #include "rig/base/rng.h"
+#include "rig/base/params.h"
 
 namespace boomerang::physics {
 
@@ -24,6 +25,14 @@ struct TurbulenceParams {
   // s, how often the height- and airspeed-dependent coefficients are recomputed (they
   // cost a few exp/pow; the filter itself runs every step). >= 0 (0 = every step)
   double refresh_period_s = 0.01;
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("enabled", enabled);
+    a->Visit("w20_mps", w20_mps, "m/s", Range::Between(0, 40));
+    a->Visit("min_airspeed_mps", min_airspeed_mps, "m/s", Range::Positive());
+    a->Visit("refresh_period_s", refresh_period_s, "s", Range::NonNegative());
+  }
 };
 
 // Intensities (m/s) and scale lengths (m) of the three components.

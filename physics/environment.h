@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 
 #include "physics/dryden_turbulence.h"
+#include "rig/base/params.h"
 
 namespace boomerang::physics {
 
@@ -13,6 +14,12 @@ namespace boomerang::physics {
 struct WindParams {
   double speed_mps = 0.0;           // m/s, [0, 40]
   double direction_from_deg = 0.0;  // deg, bearing clockwise from north, [0, 360)
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("speed_mps", speed_mps, "m/s", Range::Between(0, 40));
+    a->Visit("direction_from_deg", direction_from_deg, "deg", Range::Between(0, 360));
+  }
 };
 
 struct EnvironmentParams {
@@ -25,6 +32,17 @@ struct EnvironmentParams {
   double ground_friction = 1.0;    // friction coefficient of the ground, [0, 10]
   WindParams wind;
   TurbulenceParams turbulence;
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("gravity_mps2", gravity_mps2, "m/s^2", Range::Positive());
+    a->Visit("air_density_kgpm3", air_density_kgpm3, "kg/m^3", Range::Positive());
+    a->Visit("isa_density", isa_density);
+    a->Visit("ground_altitude_m", ground_altitude_m, "m", Range::Between(-400, 11000));
+    a->Visit("ground_friction", ground_friction, "", Range::Between(0, 10));
+    a->Section("wind", wind);
+    a->Section("turbulence", turbulence);
+  }
 };
 
 // ISA (1976) troposphere density at a geopotential altitude, kg/m^3 (1.225 at 0 m).

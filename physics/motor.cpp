@@ -4,19 +4,9 @@
 
 namespace boomerang::physics {
 
-std::string_view TorqueModelName(TorqueModel model) {
-  switch (model) {
-    case TorqueModel::kLinear: return "linear";
-    case TorqueModel::kQuadratic: return "quadratic";
-  }
-  return "linear";
-}
+std::string_view TorqueModelName(TorqueModel model) { return NameOf(kTorqueModelNames, model); }
 
-std::optional<TorqueModel> TorqueModelFromName(std::string_view name) {
-  if (name == "linear") return TorqueModel::kLinear;
-  if (name == "quadratic") return TorqueModel::kQuadratic;
-  return std::nullopt;
-}
+std::optional<TorqueModel> TorqueModelFromName(std::string_view name) { return ValueOf(kTorqueModelNames, name); }
 
 Motor::Motor(const MotorParams& params) : params_(params), rpm_(params.idle_rpm) {}
 

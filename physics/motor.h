@@ -5,6 +5,8 @@
 #include <optional>
 #include <string_view>
 
+#include "rig/base/params.h"
+
 namespace boomerang::physics {
 
 // How the propeller's drag torque (felt by the body as a reaction torque) grows with rpm.
@@ -13,6 +15,8 @@ enum class TorqueModel {
   kQuadratic,  // Q = kQ2 * rpm^2 (momentum / blade-element theory)
 };
 
+inline const EnumNames<TorqueModel> kTorqueModelNames = {{"linear", TorqueModel::kLinear},
+                                                         {"quadratic", TorqueModel::kQuadratic}};
 std::string_view TorqueModelName(TorqueModel model);  // "linear", "quadratic"
 std::optional<TorqueModel> TorqueModelFromName(std::string_view name);
 
@@ -24,6 +28,18 @@ struct MotorParams {
   TorqueModel torque_model = TorqueModel::kLinear;
   double torque_coefficient_nm_per_rpm = 9.97e-6;    // kQ for kLinear: Q = kQ * rpm; >= 0
   double torque_coefficient_nm_per_rpm2 = 1.891e-9;  // kQ2 for kQuadratic: Q = kQ2 * rpm^2; >= 0
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("max_rpm", max_rpm, "rpm", Range::Positive());
+    a->Visit("idle_rpm", idle_rpm, "rpm", Range::NonNegative());
+    a->Check(idle_rpm < max_rpm, "idle_rpm", "must be below max_rpm");
+    a->Visit("time_constant_s", time_constant_s, "s", Range::Between(0, 1));
+    a->Visit("thrust_coefficient_n_per_rpm2", thrust_coefficient_n_per_rpm2, "N/rpm^2", Range::Positive());
+    a->Enum("torque_model", torque_model, kTorqueModelNames);
+    a->Visit("torque_coefficient_nm_per_rpm", torque_coefficient_nm_per_rpm, "N m/rpm", Range::NonNegative());
+    a->Visit("torque_coefficient_nm_per_rpm2", torque_coefficient_nm_per_rpm2, "N m/rpm^2", Range::NonNegative());
+  }
 };
 
 class Motor {

@@ -28,7 +28,7 @@ std::array<Motor, msgs::kMotorCount> MakeMotors(const MotorParams& params) {
 
 World::World(const AirframeParams& airframe, const EnvironmentParams& env, double dt_s,
              Rng turbulence_rng, const Eigen::Vector3d& p_W0, double yaw0_rad)
-    : airframe_(airframe),
+    : airframe_((ValidateParams("airframe", airframe), ValidateParams("environment", env), airframe)),
       dt_s_(dt_s),
       dt_ns_(msgs::FromSeconds(dt_s)),
       inv_dt_(1.0 / dt_s),

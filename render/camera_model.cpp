@@ -9,41 +9,9 @@
 
 namespace boomerang::render {
 
-namespace {
-
-constexpr int kMaxImageSide = 8192;
-
-void Require(bool ok, const char* field, double value, const char* rule) {
-  if (!ok) {
-    throw std::invalid_argument(std::string("CameraParams.") + field + " = " + std::to_string(value) + ": " + rule);
-  }
-}
-
-}  // namespace
-
 CameraModel::CameraModel(const CameraParams& params) : params_(params) {
+  ValidateParams("camera", params_);
   const CameraParams& p = params_;
-  if (p.width < 1 || p.height < 1 || p.width > kMaxImageSide || p.height > kMaxImageSide) {
-    throw InputError("camera image size " + std::to_string(p.width) + "x" + std::to_string(p.height) +
-                     " is invalid: each side must be in [1, " + std::to_string(kMaxImageSide) + "]");
-  }
-  if (!(p.focal_length_mm > 0.0) || !(p.pixel_size_um > 0.0) || p.sensor_width_px < 1 || p.sensor_height_px < 1) {
-    throw InputError("camera optics invalid: focal_length_mm, pixel_size_um and the sensor size must be positive");
-  }
-  Require(p.fx >= 0.0 && std::isfinite(p.fx), "fx", p.fx, "must be >= 0");
-  Require(p.fy >= 0.0 && std::isfinite(p.fy), "fy", p.fy, "must be >= 0");
-  Require(std::isfinite(p.cx) && std::isfinite(p.cy), "cx", p.cx, "cx, cy must be finite");
-  Require(p.rate_hz > 0.0 && p.rate_hz <= 1000.0, "rate_hz", p.rate_hz, "must be in (0, 1000]");
-  Require(p.exposure_gain > 0.0 && p.exposure_gain <= 16.0, "exposure_gain", p.exposure_gain, "must be in (0, 16]");
-  Require(p.contrast > 0.0 && p.contrast <= 4.0, "contrast", p.contrast, "must be in (0, 4]");
-  Require(p.noise_sigma >= 0.0 && p.noise_sigma <= 64.0, "noise_sigma", p.noise_sigma, "must be in [0, 64]");
-  Require(p.exposure_time_s >= 0.0 && p.exposure_time_s <= 0.1, "exposure_time_s", p.exposure_time_s,
-          "must be in [0, 0.1]");
-  Require(p.blur_samples >= 2 && p.blur_samples <= 64, "blur_samples", p.blur_samples, "must be in [2, 64]");
-  const BrownConrady& d = p.distortion;
-  for (double k : {d.k1, d.k2, d.p1, d.p2, d.k3}) Require(std::isfinite(k), "distortion", k, "must be finite");
-  Require(p.p_BC.allFinite(), "p_BC", p.p_BC.norm(), "must be finite");
-
   binning_ = std::min(static_cast<double>(p.sensor_width_px) / p.width,
                       static_cast<double>(p.sensor_height_px) / p.height);
   if (p.fx > 0.0) {
@@ -142,13 +110,13 @@ Eigen::Matrix3d CameraModel::R_BC() {
 Eigen::Isometry3d CameraModel::CameraPose(const Eigen::Isometry3d& X_WB) const {
   const Eigen::Matrix3d R_WB = X_WB.linear();
   Eigen::Matrix3d R_WB_mount = R_WB;
-  if (params_.gimbal_level) {
+  if (params_.mount.gimbal_level) {
     const double yaw = std::atan2(R_WB(1, 0), R_WB(0, 0));
     R_WB_mount = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   }
   Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
   X_WC.linear() = R_WB_mount * R_BC();
-  X_WC.translation() = X_WB.translation() + R_WB * params_.p_BC;
+  X_WC.translation() = X_WB.translation() + R_WB * params_.mount.p_BC;
   return X_WC;
 }
 

@@ -84,10 +84,7 @@ cv::Mat MakeNoise(Rng& rng, std::initializer_list<std::pair<int, double>> octave
 }  // namespace
 
 GeneratedWorld::GeneratedWorld(const GeneratedWorldParams& params) : params_(params) {
-  if (!(params.size_m >= 100.0 && params.size_m <= 100000.0)) {
-    throw std::invalid_argument("GeneratedWorldParams.size_m = " + std::to_string(params.size_m) +
-                                " is outside [100, 100000]");
-  }
+  ValidateParams("world", params);
   Rng macro_rng = Rng::Stream(params.seed, "render/generated_world/macro");
   macro_ = MakeNoise(macro_rng, {{8, 1.0}, {16, 0.5}, {32, 0.25}, {64, 0.12}}, CV_32FC4);
   Rng detail_rng = Rng::Stream(params.seed, "render/generated_world/detail");

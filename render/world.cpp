@@ -8,12 +8,16 @@
 namespace boomerang::render {
 
 namespace {
+// fill_grey against the world list's range (the other fields keep their defaults).
 void CheckFill(int fill_grey) {
-  if (fill_grey < 0 || fill_grey > 255) throw InputError("fill_grey " + std::to_string(fill_grey) + " outside [0, 255]");
+  WorldParams p;
+  p.fill_grey = fill_grey;
+  ValidateParams("world", p);
 }
 }  // namespace
 
 std::shared_ptr<const World> World::Load(const WorldParams& params) {
+  ValidateParams("world", params);
   if (params.type == WorldParams::Type::kOrthophoto) {
     return FromOrthophoto(Orthophoto::Load(params.orthophoto, params.base_dir), params.fill_grey);
   }

@@ -24,7 +24,7 @@ endif()
 # Scenario files -> Params (the only place YAML meets the modules' Params). It uses the
 # renderer's camera model to give the nav its camera intrinsics.
 boomerang_library(boomerang_scenario
-  SOURCES config/scenario_config.cpp config/physics_config.cpp config/sensors_config.cpp config/nav_config.cpp
+  SOURCES config/scenario_config.cpp config/scenario_keys.cpp config/sensor_scales.cpp
   LINKS boomerang_config boomerang_render_config boomerang_physics boomerang_sensors boomerang_nav ${BOOMERANG_RENDER_LIB})
 target_compile_definitions(boomerang_scenario PRIVATE BOOMERANG_WITH_EGL=$<BOOL:${BOOMERANG_WITH_EGL}>)
 

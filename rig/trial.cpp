@@ -71,8 +71,8 @@ struct Trial::Impl {
     }
     if (options.record_trajectory) recorder.Reserve(static_cast<std::size_t>(s.duration_s * s.record.rate_hz) + 1);
     if (camera) result.vision_log.reserve(static_cast<std::size_t>(s.duration_s * s.camera.params.rate_hz) + 1);
-    blackout_start = msgs::FromSeconds(s.camera.blackout_start_s);
-    blackout_end = blackout_start + msgs::FromSeconds(s.camera.blackout_duration_s);
+    blackout_start = msgs::FromSeconds(s.camera.blackout.start_s);
+    blackout_end = blackout_start + msgs::FromSeconds(s.camera.blackout.duration_s);
     if (!options.map_in.empty()) stack.LoadMap(options.map_in);
   }
 

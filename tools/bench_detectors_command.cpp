@@ -15,6 +15,7 @@
 
 #include "render/data_path.h"
 #include "render/input_error.h"
+#include "rig/base/bad_input.h"
 #include "render/renderer.h"
 #include "rig/config/render_config.h"
 #include "tools/detector_bench/bench_runner.h"
@@ -24,6 +25,7 @@
 #include "tools/detector_bench/report_files.h"
 #include "tools/detector_bench/report_plots.h"
 #include "tools/detector_bench/table_rows.h"
+#include "tools/exit_codes.h"
 #include "rig/base/rng.h"
 
 namespace boomerang::tools {
@@ -31,10 +33,6 @@ namespace boomerang::tools {
 namespace db = tools::detector_bench;
 
 namespace {
-
-struct BadInput : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 // OpenCV on one thread for the run (timings and determinism), restored afterwards.
 class OneThread {
@@ -122,9 +120,8 @@ cv::Mat ReadImage(const std::string& path) {
   return m;
 }
 
-}  // namespace
 
-int RunBenchDetectors(const BenchDetectorsOptions& options, std::ostream& out, std::ostream& err) {
+int BenchDetectors(const BenchDetectorsOptions& options, std::ostream& out, std::ostream& err) {
   const auto start = std::chrono::steady_clock::now();
   std::vector<std::string> detectors;
   db::PairSetParams pair_params;
@@ -132,51 +129,33 @@ int RunBenchDetectors(const BenchDetectorsOptions& options, std::ostream& out, s
   std::vector<std::string> notes;
   cv::Mat ext_a, ext_b;
   cv::Matx33d ext_H = cv::Matx33d::eye();
-  try {
-    detectors = db::ParseDetectorList(options.detectors);
-    if (options.out.empty()) throw BadInput("--out: no output folder given");
-    if (options.repeats < 1 || options.repeats > 20) throw BadInput("--repeats must be in [1, 20]");
-    if (!(options.altitude_m > 0.0 && options.altitude_m <= 5000.0)) {
-      throw BadInput("--altitude must be in (0, 5000] m");
-    }
-    pair_params.altitude_m = options.altitude_m;
-    pair_params.families = SplitList(options.families);
-    if (options.quick) MakeQuick(pair_params);
-    if (!options.pair.empty() || !options.homography.empty()) {
-      if (options.pair.size() != 2) throw BadInput("--pair: give two images, A.png B.png");
-      if (options.homography.empty()) throw BadInput("--pair needs --homography H (the 3x3 map from A to B)");
-      ext_a = ReadImage(options.pair[0]);
-      ext_b = ReadImage(options.pair[1]);
-      try {
-        ext_H = db::ReadHomography(options.homography);
-      } catch (const std::runtime_error& e) {
-        throw BadInput(e.what());
-      }
-    }
-    std::vector<std::string> world_args = options.worlds;
-    if (world_args.empty() && options.pair.empty()) {
-      // The real orthophoto when the data pack is there, and always the generated world.
-      try {
-        worlds.push_back(LoadWorld("autzen"));
-      } catch (const render::InputError& e) {
-        notes.push_back(std::string("autzen orthophoto not found, skipped: ") + e.what());
-      }
-      world_args = {"generated"};
-    }
-    for (const std::string& w : world_args) worlds.push_back(LoadWorld(w));
-  } catch (const BadInput& e) {
-    err << "error: " << e.what() << "\n";
-    return 2;
-  } catch (const rig::ConfigError& e) {
-    err << "error: " << e.what() << "\n";
-    return 2;
-  } catch (const render::InputError& e) {
-    err << "error: " << e.what() << "\n";
-    return 2;
-  } catch (const std::invalid_argument& e) {
-    err << "error: " << e.what() << "\n";
-    return 2;
+  detectors = db::ParseDetectorList(options.detectors);
+  if (options.out.empty()) throw BadInput("--out: no output folder given");
+  if (options.repeats < 1 || options.repeats > 20) throw BadInput("--repeats must be in [1, 20]");
+  if (!(options.altitude_m > 0.0 && options.altitude_m <= 5000.0)) {
+    throw BadInput("--altitude must be in (0, 5000] m");
   }
+  pair_params.altitude_m = options.altitude_m;
+  pair_params.families = SplitList(options.families);
+  if (options.quick) MakeQuick(pair_params);
+  if (!options.pair.empty() || !options.homography.empty()) {
+    if (options.pair.size() != 2) throw BadInput("--pair: give two images, A.png B.png");
+    if (options.homography.empty()) throw BadInput("--pair needs --homography H (the 3x3 map from A to B)");
+    ext_a = ReadImage(options.pair[0]);
+    ext_b = ReadImage(options.pair[1]);
+    ext_H = db::ReadHomography(options.homography);
+  }
+  std::vector<std::string> world_args = options.worlds;
+  if (world_args.empty() && options.pair.empty()) {
+    // The real orthophoto when the data pack is there, and always the generated world.
+    try {
+      worlds.push_back(LoadWorld("autzen"));
+    } catch (const render::InputError& e) {
+      notes.push_back(std::string("autzen orthophoto not found, skipped: ") + e.what());
+    }
+    world_args = {"generated"};
+  }
+  for (const std::string& w : world_args) worlds.push_back(LoadWorld(w));
   for (const std::string& n : notes) err << "note: " << n << "\n";
 
   const OneThread one_thread;
@@ -190,32 +169,21 @@ int RunBenchDetectors(const BenchDetectorsOptions& options, std::ostream& out, s
   db::PairSet set;
   db::ReportInfo info;
   info.frame_size = cv::Size(512, 512);
-  try {
-    const render::CameraModel camera(db::BenchCameraParams());
-    Rng noise = Rng::Stream(options.seed, "detector_bench/noise");
-    for (const LoadedWorld& w : worlds) {
-      db::PairSetParams p = pair_params;
-      const Eigen::Vector2d mid = ViewCentre(w);
-      p.centre_x_m = mid.x();
-      p.centre_y_m = mid.y();
-      render::Renderer renderer(camera, w.world);
-      const std::size_t before = set.pairs.size();
-      db::RenderPairs(renderer, w.name, p, noise, set);
-      info.worlds.push_back(w.name + ": " + w.world->Describe() + "; reference view over (" +
-                            db::Fixed(p.centre_x_m, 1) + ", " + db::Fixed(p.centre_y_m, 1) + ") m at " +
-                            db::Fixed(p.altitude_m, 0) + " m, north-up; " + std::to_string(set.pairs.size() - before) +
-                            " pairs");
-      if (!options.quiet) out << "rendered " << (set.pairs.size() - before) << " pairs over " << w.name << "\n";
-    }
-  } catch (const std::invalid_argument& e) {
-    err << "error: " << e.what() << "\n";
-    return 2;
-  } catch (const render::InputError& e) {
-    err << "error: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    err << "error: renderer failed: " << e.what() << "\n";
-    return 1;
+  const render::CameraModel camera(db::BenchCameraParams());
+  Rng noise = Rng::Stream(options.seed, "detector_bench/noise");
+  for (const LoadedWorld& w : worlds) {
+    db::PairSetParams p = pair_params;
+    const Eigen::Vector2d mid = ViewCentre(w);
+    p.centre_x_m = mid.x();
+    p.centre_y_m = mid.y();
+    render::Renderer renderer(camera, w.world);
+    const std::size_t before = set.pairs.size();
+    db::RenderPairs(renderer, w.name, p, noise, set);
+    info.worlds.push_back(w.name + ": " + w.world->Describe() + "; reference view over (" +
+                          db::Fixed(p.centre_x_m, 1) + ", " + db::Fixed(p.centre_y_m, 1) + ") m at " +
+                          db::Fixed(p.altitude_m, 0) + " m, north-up; " + std::to_string(set.pairs.size() - before) +
+                          " pairs");
+    if (!options.quiet) out << "rendered " << (set.pairs.size() - before) << " pairs over " << w.name << "\n";
   }
   if (!options.pair.empty()) {
     db::AddExternalPair(ext_a, ext_b, ext_H, std::filesystem::path(options.pair[0]).filename().string() + " -> " +
@@ -239,31 +207,26 @@ int RunBenchDetectors(const BenchDetectorsOptions& options, std::ostream& out, s
   info.machine = std::to_string(std::thread::hardware_concurrency()) + " CPU threads; OpenCV " + CV_VERSION +
                  " on 1 thread (cv::setNumThreads(1))";
   namespace fs = std::filesystem;
-  try {
-    std::error_code ec;
-    fs::create_directories(options.out, ec);
-    if (ec) throw std::runtime_error(options.out + ": cannot create the folder: " + ec.message());
-    const fs::path dir(options.out);
-    info.run_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    db::WriteTableCsv((dir / "table.csv").string(), rows);
-    db::WritePairsCsv((dir / "pairs.csv").string(), set, results);
-    db::WriteTableMarkdown((dir / "table.md").string(), rows, info);
-    db::PlotAgainstLevel((dir / "repeatability_vs_rotation.png").string(), set, results, "rotation",
-                         db::PlotMetric::kRepeatability, "rotation, deg");
-    db::PlotAgainstLevel((dir / "repeatability_vs_scale.png").string(), set, results, "scale",
-                         db::PlotMetric::kRepeatability, "altitude factor");
-    db::PlotAgainstLevel((dir / "tracked_vs_rotation.png").string(), set, results, "rotation",
-                         db::PlotMetric::kTracked, "rotation, deg");
-    db::PlotTimeVsKeypoints((dir / "time_vs_keypoints.png").string(), rows);
-    nlohmann::json summary = db::SummaryJson(set, results, rows, info);
-    summary["notes"] = notes;
-    std::ofstream js((dir / "summary.json").string());
-    js << summary.dump(2) << "\n";
-    if (!js) throw std::runtime_error((dir / "summary.json").string() + ": cannot write");
-  } catch (const std::runtime_error& e) {
-    err << "error: " << e.what() << "\n";
-    return 2;
-  }
+  std::error_code ec;
+  fs::create_directories(options.out, ec);
+  if (ec) throw BadInput(options.out + ": cannot create the folder: " + ec.message());
+  const fs::path dir(options.out);
+  info.run_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  db::WriteTableCsv((dir / "table.csv").string(), rows);
+  db::WritePairsCsv((dir / "pairs.csv").string(), set, results);
+  db::WriteTableMarkdown((dir / "table.md").string(), rows, info);
+  db::PlotAgainstLevel((dir / "repeatability_vs_rotation.png").string(), set, results, "rotation",
+                       db::PlotMetric::kRepeatability, "rotation, deg");
+  db::PlotAgainstLevel((dir / "repeatability_vs_scale.png").string(), set, results, "scale",
+                       db::PlotMetric::kRepeatability, "altitude factor");
+  db::PlotAgainstLevel((dir / "tracked_vs_rotation.png").string(), set, results, "rotation",
+                       db::PlotMetric::kTracked, "rotation, deg");
+  db::PlotTimeVsKeypoints((dir / "time_vs_keypoints.png").string(), rows);
+  nlohmann::json summary = db::SummaryJson(set, results, rows, info);
+  summary["notes"] = notes;
+  std::ofstream js((dir / "summary.json").string());
+  js << summary.dump(2) << "\n";
+  if (!js) throw std::runtime_error((dir / "summary.json").string() + ": cannot write");
 
   if (!options.quiet) {
     out << "\n" << std::left << std::setw(8) << "detector" << std::right << std::setw(10) << "keypoints"
@@ -284,7 +247,13 @@ int RunBenchDetectors(const BenchDetectorsOptions& options, std::ostream& out, s
     out << "\nwrote " << options.out << "/table.csv, table.md, pairs.csv, summary.json and plots ("
         << db::Fixed(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1) << " s)\n";
   }
-  return 0;
+  return kExitOk;
+}
+
+}  // namespace
+
+int RunBenchDetectors(const BenchDetectorsOptions& options, std::ostream& out, std::ostream& err) {
+  return RunReportingErrors([&] { return BenchDetectors(options, out, err); }, err);
 }
 
 int RunBenchDetectors(const BenchDetectorsOptions& options) { return RunBenchDetectors(options, std::cout, std::cerr); }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <glob.h>
 #include <iostream>
 #include <memory>
 #include <opencv2/imgcodecs.hpp>
@@ -13,17 +14,14 @@
 #include "nav/vision/calibration.h"
 #include "nav/vision/camera_file.h"
 #include "nav/vision/chessboard.h"
-#include "render/input_error.h"
 #include "tools/calibration/calibration_target.h"
+#include "rig/base/bad_input.h"
 #include "rig/config/render_config.h"
+#include "tools/exit_codes.h"
 
 namespace boomerang::tools {
 
 namespace {
-
-struct BadInput : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 // "9x6" -> (9, 6).
 void ParseBoard(const std::string& text, nav::ChessboardParams& board) {
@@ -40,6 +38,21 @@ void ParseBoard(const std::string& text, nav::ChessboardParams& board) {
   if (cols == rows) throw BadInput("--board: " + text + ": use a board with cols != rows (its orientation must be unique)");
   board.cols = cols;
   board.rows = rows;
+}
+
+// The files a shell pattern names (glob(3): *, ? and [...] classes mean what they mean in
+// a shell), sorted bytewise so the order never depends on the locale or the file system.
+std::vector<std::string> GlobFiles(const std::string& pattern) {
+  glob_t matches{};
+  std::vector<std::string> files;
+  if (::glob(pattern.c_str(), 0, nullptr, &matches) == 0) {
+    for (std::size_t i = 0; i < matches.gl_pathc; ++i) {
+      if (std::filesystem::is_regular_file(matches.gl_pathv[i])) files.emplace_back(matches.gl_pathv[i]);
+    }
+  }
+  globfree(&matches);
+  std::sort(files.begin(), files.end());
+  return files;
 }
 
 std::string Fmt(const char* format, double a) {
@@ -117,111 +130,85 @@ std::string RosCameraInfoPath(const std::string& out_yaml) {
   return p.string() + ".ros.yaml";
 }
 
-int RunCalibrate(const CalibrateOptions& options, std::ostream& out, std::ostream& err) {
+namespace {
+
+int Calibrate(const CalibrateOptions& options, std::ostream& out) {
   nav::ChessboardParams board;
   nav::CalibrationParams calib;
   calib.fix_k3 = !options.free_k3;
   Views views;
   std::string camera_name = "camera";
   std::unique_ptr<render::CameraModel> truth;
-  try {
-    if (options.out.empty()) throw BadInput("--out: no output file given");
-    if (options.synthetic.empty() == options.images.empty()) {
-      throw BadInput("give exactly one of --synthetic CAMERA.yaml and --images 'GLOB'");
-    }
-    ParseBoard(options.board, board);
-    if (!(options.square_m > 0.0) || !std::isfinite(options.square_m)) {
-      throw BadInput("--square: " + Fmt("%g", options.square_m) + " must be a positive length in metres");
-    }
-    board.square_m = options.square_m;
-
-    if (!options.synthetic.empty()) {
-      const render::CameraParams camera = rig::LoadCameraParams(options.synthetic);
-      truth = std::make_unique<render::CameraModel>(camera);
-      camera_name = std::filesystem::path(options.synthetic).stem().string();
-      CalibrationTargetParams target_params;
-      target_params.cols = board.cols;
-      target_params.rows = board.rows;
-      target_params.square_m = board.square_m;
-      std::unique_ptr<CalibrationTarget> target;
-      try {
-        target = std::make_unique<CalibrationTarget>(camera, target_params);
-      } catch (const render::InputError&) {
-        throw;
-      } catch (const std::invalid_argument&) {
-        throw;
-      } catch (const std::exception& e) {
-        err << "error: renderer failed: " << e.what() << "\n";
-        return 1;
-      }
-      out << "rendering " << target->view_count() << " views of a " << board.cols << "x" << board.rows
-          << " chessboard (backend: " << target->backend_name() << ")\n";
-      msgs::Image frame;
-      for (int i = 0; i < target->view_count(); ++i) {
-        target->Render(i, frame);
-        const std::string name = "view " + std::to_string(i);
-        if (!options.save_frames.empty()) {
-          std::filesystem::create_directories(options.save_frames);
-          char file[32];
-          std::snprintf(file, sizeof file, "view_%02d.png", i);
-          cv::imwrite((std::filesystem::path(options.save_frames) / file).string(), frame.pixels);
-        }
-        AddView(frame.pixels, name, board, views);
-      }
-    } else {
-      std::vector<cv::String> files;
-      try {
-        cv::glob(options.images, files, false);
-      } catch (const cv::Exception&) {
-        files.clear();
-      }
-      if (files.empty()) throw BadInput("--images: no file matches '" + options.images + "'");
-      std::sort(files.begin(), files.end());  // a stable order, whatever the file system's
-      for (const cv::String& f : files) {
-        cv::Mat image;
-        try {
-          image = cv::imread(f, cv::IMREAD_GRAYSCALE);
-        } catch (const cv::Exception&) {
-          image.release();
-        }
-        if (image.empty()) throw BadInput(std::string(f) + ": cannot read the image (unreadable or not an image)");
-        AddView(image, f, board, views);
-      }
-    }
-    out << "chessboard (" << board.cols << "x" << board.rows << " inner corners) found in " << views.found.size()
-        << " of " << views.total << " images, " << views.image_size.width << "x" << views.image_size.height << " px\n";
-    for (const std::string& m : views.missed) out << "  not found: " << m << "\n";
-    if (views.found.empty()) {
-      throw BadInput("no " + std::to_string(board.cols) + "x" + std::to_string(board.rows) +
-                     " chessboard found in any of the " + std::to_string(views.total) +
-                     " images (check --board: it counts inner corners, one less than the squares)");
-    }
-    const nav::CalibrationResult result = nav::Calibrate(views.found, views.image_size, calib);
-    PrintResult(result, out);
-    if (truth) PrintTruthError(result.intrinsics, *truth, out);
-    nav::CameraFile file{result.intrinsics, result.rms_px, result.views_used};
-    nav::WriteCameraFile(options.out, file);
-    const std::string ros = RosCameraInfoPath(options.out);
-    nav::WriteRosCameraInfo(ros, result.intrinsics, camera_name);
-    out << "wrote " << options.out << " (OpenCV FileStorage) and " << ros << " (ROS camera_info)\n";
-    return 0;
-  } catch (const BadInput& e) {
-    err << "error: " << e.what() << "\n";
-  } catch (const rig::ConfigError& e) {
-    err << "error: " << e.what() << "\n";
-  } catch (const render::InputError& e) {
-    err << "error: " << e.what() << "\n";
-  } catch (const nav::CalibrationError& e) {
-    err << "error: " << e.what() << "\n";
-  } catch (const nav::CameraFileError& e) {
-    err << "error: " << e.what() << "\n";
-  } catch (const std::invalid_argument& e) {
-    err << "error: " << e.what() << "\n";
-  } catch (const std::exception& e) {
-    err << "error: " << e.what() << "\n";
-    return 1;
+  if (options.out.empty()) throw BadInput("--out: no output file given");
+  if (options.synthetic.empty() == options.images.empty()) {
+    throw BadInput("give exactly one of --synthetic CAMERA.yaml and --images 'GLOB'");
   }
-  return 2;
+  ParseBoard(options.board, board);
+  if (!(options.square_m > 0.0) || !std::isfinite(options.square_m)) {
+    throw BadInput("--square: " + Fmt("%g", options.square_m) + " must be a positive length in metres");
+  }
+  board.square_m = options.square_m;
+
+  if (!options.synthetic.empty()) {
+    const render::CameraParams camera = rig::LoadCameraParams(options.synthetic);
+    truth = std::make_unique<render::CameraModel>(camera);
+    camera_name = std::filesystem::path(options.synthetic).stem().string();
+    CalibrationTargetParams target_params;
+    target_params.cols = board.cols;
+    target_params.rows = board.rows;
+    target_params.square_m = board.square_m;
+    const auto target = std::make_unique<CalibrationTarget>(camera, target_params);
+    out << "rendering " << target->view_count() << " views of a " << board.cols << "x" << board.rows
+        << " chessboard (backend: " << target->backend_name() << ")\n";
+    msgs::Image frame;
+    for (int i = 0; i < target->view_count(); ++i) {
+      target->Render(i, frame);
+      const std::string name = "view " + std::to_string(i);
+      if (!options.save_frames.empty()) {
+        std::filesystem::create_directories(options.save_frames);
+        char file[32];
+        std::snprintf(file, sizeof file, "view_%02d.png", i);
+        cv::imwrite((std::filesystem::path(options.save_frames) / file).string(), frame.pixels);
+      }
+      AddView(frame.pixels, name, board, views);
+    }
+  } else {
+    const std::vector<std::string> files = GlobFiles(options.images);
+    if (files.empty()) throw BadInput("--images: no file matches '" + options.images + "'");
+    for (const std::string& f : files) {
+      cv::Mat image;
+      try {
+        image = cv::imread(f, cv::IMREAD_GRAYSCALE);
+      } catch (const cv::Exception&) {
+        image.release();
+      }
+      if (image.empty()) throw BadInput(std::string(f) + ": cannot read the image (unreadable or not an image)");
+      AddView(image, f, board, views);
+    }
+  }
+  out << "chessboard (" << board.cols << "x" << board.rows << " inner corners) found in " << views.found.size()
+      << " of " << views.total << " images, " << views.image_size.width << "x" << views.image_size.height << " px\n";
+  for (const std::string& m : views.missed) out << "  not found: " << m << "\n";
+  if (views.found.empty()) {
+    throw BadInput("no " + std::to_string(board.cols) + "x" + std::to_string(board.rows) +
+                   " chessboard found in any of the " + std::to_string(views.total) +
+                   " images (check --board: it counts inner corners, one less than the squares)");
+  }
+  const nav::CalibrationResult result = nav::Calibrate(views.found, views.image_size, calib);
+  PrintResult(result, out);
+  if (truth) PrintTruthError(result.intrinsics, *truth, out);
+  nav::CameraFile file{result.intrinsics, result.rms_px, result.views_used};
+  nav::WriteCameraFile(options.out, file);
+  const std::string ros = RosCameraInfoPath(options.out);
+  nav::WriteRosCameraInfo(ros, result.intrinsics, camera_name);
+  out << "wrote " << options.out << " (OpenCV FileStorage) and " << ros << " (ROS camera_info)\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+int RunCalibrate(const CalibrateOptions& options, std::ostream& out, std::ostream& err) {
+  return RunReportingErrors([&] { return Calibrate(options, out); }, err);
 }
 
 int RunCalibrate(const CalibrateOptions& options) { return RunCalibrate(options, std::cout, std::cerr); }

@@ -1,15 +1,15 @@
-// The boomerang command line. Exit codes: 0 success, 2 bad input (a scenario, file or
-// option that is wrong: the message names the file, line and key), 1 anything else.
+// The boomerang command line. Exit codes (tools/exit_codes.h): 0 success, 2 bad input (a
+// scenario, file or option that is wrong: the message names the file, line and key), 1
+// anything else.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
-#include <stdexcept>
+#include <iostream>
+#include <opencv2/core/utility.hpp>
 #include <string>
 
-#include "rig/base/bad_input.h"
-#include <opencv2/core/utility.hpp>
-
 #include "tools/bench_physics.h"
+#include "tools/exit_codes.h"
 #if BOOMERANG_WITH_EGL
 #include "render/data_path.h"
 #include "tools/bench_detectors_command.h"
@@ -22,10 +22,9 @@
 #include "tools/trials_command.h"
 #endif
 #include "tools/fly_command.h"
+#include "tools/params_command.h"
 
 namespace {
-
-constexpr int kBadInput = 2;
 
 // The scenario the README's main command flies: the real orthophoto when the data pack
 // is found on the search path (BOOMERANG_DATA, ../shared/data, data/), else the
@@ -57,7 +56,7 @@ int main(int argc, char** argv) {
                        which == "trials" || which[0] == '-';
     if (!known) {
       std::fprintf(stderr, "error: no benchmark '%s' (have: physics, render, nav, closed-loop, trials)\n", which.c_str());
-      return kBadInput;
+      return boomerang::tools::kExitBadInput;
     }
   }
   CLI::App app{"boomerang: a deterministic test rig for a GPS-denied return-home autopilot"};
@@ -161,14 +160,21 @@ int main(int argc, char** argv) {
 
   CLI::App* main_scenario = app.add_subcommand("main-scenario", "print the scenario the README's main command flies");
 
+  boomerang::tools::ParamsOptions params;
+  CLI::App* params_cmd =
+      app.add_subcommand("params", "the scenario keys with unit, range and default (docs/parameters.md), or a scenario's values");
+  params_cmd->add_option("scenario", params.scenario, "scenario YAML: print the value of every key it resolves to");
+  params_cmd->add_option("--set", params.overrides, "override a scenario key: dotted.key=value (repeatable)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
-    return code == 0 ? 0 : kBadInput;
+    return code == 0 ? 0 : boomerang::tools::kExitBadInput;
   }
 
-  try {
+  // The one place errors become exit codes (tools/exit_codes.h).
+  return boomerang::tools::RunReportingErrors([&]() -> int {
     if (fly_cmd->parsed()) return boomerang::tools::RunFly(fly);
     if (bench_physics_cmd->parsed()) return boomerang::tools::RunBenchPhysics(bench_physics);
 #if BOOMERANG_WITH_EGL
@@ -194,19 +200,11 @@ int main(int argc, char** argv) {
     if (calibrate_cmd->parsed()) return boomerang::tools::RunCalibrate(calibrate);
     if (bench_det_cmd->parsed()) return boomerang::tools::RunBenchDetectors(bench_det);
 #endif
+    if (params_cmd->parsed()) return boomerang::tools::RunParams(params, std::cout);
     if (main_scenario->parsed()) {
       std::printf("%s\n", MainScenario().c_str());
       return 0;
     }
-  } catch (const boomerang::BadInput& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return kBadInput;
-  } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "error: invalid parameter: %s\n", e.what());
-    return kBadInput;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return 1;
-  }
-  return 1;
+    return boomerang::tools::kExitFailure;  // CLI11 made sure some command was given
+  }, std::cerr);
 }

@@ -7,17 +7,14 @@
 #include <vector>
 
 #include "render/data_path.h"
-#include "render/input_error.h"
 #include "render/renderer.h"
+#include "rig/base/bad_input.h"
 #include "rig/config/render_config.h"
+#include "tools/exit_codes.h"
 
 namespace boomerang::tools {
 
 namespace {
-
-struct BadInput : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 std::vector<double> ParsePose(const std::string& text) {
   std::vector<double> v;
@@ -48,72 +45,46 @@ bool IsYaml(const std::string& path) {
   return ext == ".yaml" || ext == ".yml";
 }
 
+int RenderFrame(const RenderCommandOptions& options, std::ostream& out) {
+  if (options.out.empty()) throw BadInput("--out: no output file given");
+  const std::vector<double> pose = ParsePose(options.pose);
+  render::CameraParams camera_params;
+  if (!options.camera.empty()) camera_params = rig::LoadCameraParams(options.camera);
+  const std::string world_path = render::ResolveWorldArgument(options.world);
+  render::WorldParams world_params;
+  if (IsYaml(world_path)) {
+    world_params = rig::LoadWorldParams(world_path);
+  } else {
+    world_params.type = render::WorldParams::Type::kOrthophoto;
+    world_params.orthophoto.image = world_path;
+  }
+  const std::shared_ptr<const render::World> world = render::World::Load(world_params);
+
+  const render::CameraModel camera(camera_params);
+  render::Renderer renderer(camera, world);
+  render::BodyState body;
+  body.X_WB = render::PoseFromXyzRpy(pose[0], pose[1], pose[2], pose[3], pose[4], pose[5]);
+  Rng noise = Rng::Stream(1, "render/camera/noise");
+  render::Scene scene = render::MakeScene(camera, body, noise);
+  scene.distortion = !options.no_distortion;
+  const cv::Mat frame = renderer.Render(scene);
+  bool written = false;
+  try {
+    written = cv::imwrite(options.out, frame);
+  } catch (const cv::Exception&) {
+    written = false;
+  }
+  if (!written) throw BadInput(options.out + ": cannot write the image (bad directory or unknown extension)");
+  out << "rendered " << camera.width() << "x" << camera.height() << (scene.distortion ? "" : " (no distortion)")
+      << " over " << world->Describe() << "\n  backend: " << renderer.backend_name() << "\n  wrote " << options.out
+      << "\n";
+  return kExitOk;
+}
+
 }  // namespace
 
 int RunRenderCommand(const RenderCommandOptions& options, std::ostream& out, std::ostream& err) {
-  std::shared_ptr<const render::World> world;
-  render::CameraParams camera_params;
-  std::vector<double> pose;
-  try {
-    if (options.out.empty()) throw BadInput("--out: no output file given");
-    pose = ParsePose(options.pose);
-    if (!options.camera.empty()) camera_params = rig::LoadCameraParams(options.camera);
-    const std::string world_path = render::ResolveWorldArgument(options.world);
-    render::WorldParams world_params;
-    if (IsYaml(world_path)) {
-      world_params = rig::LoadWorldParams(world_path);
-    } else {
-      world_params.type = render::WorldParams::Type::kOrthophoto;
-      world_params.orthophoto.image = world_path;
-    }
-    world = render::World::Load(world_params);
-  } catch (const rig::ConfigError& e) {
-    err << "error: " << e.what() << "\n";
-    return 2;
-  } catch (const render::InputError& e) {
-    err << "error: " << e.what() << "\n";
-    return 2;
-  } catch (const BadInput& e) {
-    err << "error: " << e.what() << "\n";
-    return 2;
-  } catch (const std::invalid_argument& e) {
-    err << "error: " << e.what() << "\n";
-    return 2;
-  }
-
-  try {
-    const render::CameraModel camera(camera_params);
-    render::Renderer renderer(camera, world);
-    render::BodyState body;
-    body.X_WB = render::PoseFromXyzRpy(pose[0], pose[1], pose[2], pose[3], pose[4], pose[5]);
-    Rng noise = Rng::Stream(1, "render/camera/noise");
-    render::Scene scene = render::MakeScene(camera, body, noise);
-    scene.distortion = !options.no_distortion;
-    const cv::Mat frame = renderer.Render(scene);
-    bool written = false;
-    try {
-      written = cv::imwrite(options.out, frame);
-    } catch (const cv::Exception&) {
-      written = false;
-    }
-    if (!written) {
-      err << "error: " << options.out << ": cannot write the image (bad directory or unknown extension)\n";
-      return 2;
-    }
-    out << "rendered " << camera.width() << "x" << camera.height() << (scene.distortion ? "" : " (no distortion)")
-        << " over " << world->Describe() << "\n  backend: " << renderer.backend_name() << "\n  wrote " << options.out
-        << "\n";
-    return 0;
-  } catch (const render::InputError& e) {
-    err << "error: " << e.what() << "\n";
-    return 2;
-  } catch (const std::invalid_argument& e) {
-    err << "error: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    err << "error: renderer failed: " << e.what() << "\n";
-    return 1;
-  }
+  return RunReportingErrors([&] { return RenderFrame(options, out); }, err);
 }
 
 int RunRenderCommand(const RenderCommandOptions& options) { return RunRenderCommand(options, std::cout, std::cerr); }

@@ -18,8 +18,8 @@ struct RenderCommandOptions {
   std::string out;
 };
 
-// 0 on success; 2 for bad input (message on err naming the file, and line and key for
-// YAML); 1 when the renderer itself fails (no EGL).
+// Exit codes as tools/exit_codes.h: 0 on success; 2 for bad input (the message on err
+// names the file, and line and key for YAML); 1 when the renderer itself fails (no EGL).
 int RunRenderCommand(const RenderCommandOptions& options, std::ostream& out, std::ostream& err);
 int RunRenderCommand(const RenderCommandOptions& options);
 

@@ -8,7 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "rig/base/bad_input.h"
 #include "rig/config/config_node.h"
+#include "tools/exit_codes.h"
 #if BOOMERANG_WITH_MPI
 #include <mpi.h>
 #endif
@@ -80,12 +82,10 @@ int RunTrialsMpi(trials::TrialsRunOptions o) {
       std::ofstream(out_dir + "/trials.json") << manifest.dump(2) << '\n';
       if (o.progress) std::fprintf(stderr, "rank 0: merged %d ranks into %s/results.jsonl\n", size, out_dir.c_str());
     }
-  } catch (const rig::ConfigError& e) {
-    std::fprintf(stderr, "error (rank %d): %s\n", rank, e.what());
-    MPI_Abort(MPI_COMM_WORLD, 2);
   } catch (const std::exception& e) {
+    // Every rank must stop, so the error cannot travel up to main(): the same codes here.
     std::fprintf(stderr, "error (rank %d): %s\n", rank, e.what());
-    MPI_Abort(MPI_COMM_WORLD, 1);
+    MPI_Abort(MPI_COMM_WORLD, dynamic_cast<const BadInput*>(&e) ? kExitBadInput : kExitFailure);
   }
   MPI_Finalize();
   return 0;

@@ -36,17 +36,11 @@ BodyWrench MotorWrench(const MixerParams& params, const MotorPowers& power) {
 
 Mixer::Mixer(const MixerParams& params) : params_(params) {
   const MixerParams& p = params_;
-  if (!(p.thrust_coefficient > 0.0) || !std::isfinite(p.thrust_coefficient))
-    throw std::invalid_argument("mixer.thrust_coefficient must be > 0");
-  if (!(p.torque_coefficient > 0.0) || !std::isfinite(p.torque_coefficient))
-    throw std::invalid_argument("mixer.torque_coefficient must be > 0");
-  if (!(p.max_rpm > 0.0) || !std::isfinite(p.max_rpm)) throw std::invalid_argument("mixer.max_rpm must be > 0");
+  ValidateParams("mixer", p);
   f_max_ = p.thrust_coefficient * p.max_rpm * p.max_rpm;
 
   Eigen::Matrix4d m;
   for (int i = 0; i < kN; ++i) {
-    if (p.spin[i] != 1 && p.spin[i] != -1) throw std::invalid_argument("mixer.spin entries must be +1 or -1");
-    if (!p.p_BM[i].allFinite()) throw std::invalid_argument("mixer.p_BM must be finite");
     m(0, i) = 1.0;
     m(1, i) = p.p_BM[i].y();
     m(2, i) = -p.p_BM[i].x();
@@ -56,7 +50,7 @@ Mixer::Mixer(const MixerParams& params) : params_(params) {
     yaw_sign_[i] = -p.spin[i];
   }
   Eigen::FullPivLU<Eigen::Matrix4d> lu(m);
-  if (!lu.isInvertible()) throw std::invalid_argument("mixer.p_BM/spin give no independent thrust, roll, pitch, yaw");
+  if (!lu.isInvertible()) throw ParamError("mixer.p_BM/spin give no independent thrust, roll, pitch, yaw");
   const Eigen::Matrix4d inv = lu.inverse();
   a_ = inv.col(0);
   b_ = inv.col(1);
@@ -67,8 +61,8 @@ Mixer::Mixer(const MixerParams& params) : params_(params) {
     yaw_slope_[i] = -p.spin[i] * p.torque_coefficient * n_[i] / (2.0 * p.thrust_coefficient);
     // A collective that needs a motor to push down, or a yaw direction whose torque is not
     // monotonic, would defeat the saturation logic: reject such layouts.
-    if (!(a_[i] > 0.0)) throw std::invalid_argument("mixer.p_BM: centre of mass outside the motor polygon");
-    if (-p.spin[i] * n_[i] < -1e-12) throw std::invalid_argument("mixer.p_BM/spin: yaw is not separable");
+    if (!(a_[i] > 0.0)) throw ParamError("mixer.p_BM: centre of mass outside the motor polygon");
+    if (-p.spin[i] * n_[i] < -1e-12) throw ParamError("mixer.p_BM/spin: yaw is not separable");
   }
 }
 

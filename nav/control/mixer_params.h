@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "rig/base/msgs/control.h"
+#include "rig/base/params.h"
 
 namespace boomerang::nav {
 
@@ -18,6 +19,8 @@ enum class TorqueModel {
   kLinear,     // Q = kQ * rpm (the paper)
   kQuadratic,  // Q = kQ2 * rpm^2
 };
+
+inline const EnumNames<MixerMode> kMixerModeNames = {{"additive", MixerMode::kAdditive}, {"wrench", MixerMode::kWrench}};
 
 using MotorPowers = std::array<double, msgs::kMotorCount>;
 
@@ -44,6 +47,23 @@ struct MixerParams {
   double torque_coefficient = 9.97e-6;
   double max_rpm = 7460.0;  // rpm at power 1, > 0
   MixerMode mode = MixerMode::kWrench;
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    // The rig copies the airframe's motor model here (the mode is the stabiliser's `mixer`).
+    a->Derived("thrust_coefficient", thrust_coefficient, "N/rpm^2", Range::Positive(),
+               "airframe.motor.thrust_coefficient_n_per_rpm2");
+    a->Derived("torque_coefficient", torque_coefficient, "N m/rpm or N m/rpm^2", Range::Positive(),
+               "airframe.motor.torque_coefficient_nm_per_rpm(2)");
+    a->Derived("max_rpm", max_rpm, "rpm", Range::Positive(), "airframe.motor.max_rpm");
+    bool spins_ok = true, mounts_ok = true;
+    for (int i = 0; i < msgs::kMotorCount; ++i) {
+      spins_ok = spins_ok && (spin[i] == 1 || spin[i] == -1);
+      mounts_ok = mounts_ok && p_BM[i].allFinite();
+    }
+    a->Check(spins_ok, "spin", "entries must be +1 or -1 (the airframe's motor spins)");
+    a->Check(mounts_ok, "p_BM", "must be finite (the airframe's motor positions)");
+  }
 };
 
 }  // namespace boomerang::nav

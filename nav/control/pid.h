@@ -10,9 +10,6 @@
 
 namespace boomerang::nav {
 
-// Throws std::invalid_argument naming `what` if a field is out of range.
-void ValidatePidParams(const PidParams& p, const char* what);
-
 class Pid {
  public:
   explicit Pid(const PidParams& params = {});

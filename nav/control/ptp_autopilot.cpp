@@ -6,7 +6,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "nav/param_check.h"
 #include "nav/control/attitude.h"
 
 namespace boomerang::nav {
@@ -14,28 +13,7 @@ namespace {
 
 constexpr double kGravity = 9.80665;
 
-void Require(bool ok, const char* field) { RequireParam(ok, "ptp_autopilot", field); }
-bool Positive(double v) { return PositiveFinite(v); }
-
 }  // namespace
-
-void ValidatePtpAutopilotParams(const PtpAutopilotParams& p) {
-  ValidatePidParams(p.x_position, "ptp_autopilot.x_position");
-  ValidatePidParams(p.x_speed, "ptp_autopilot.x_speed");
-  ValidatePidParams(p.x_accel, "ptp_autopilot.x_accel");
-  ValidatePidParams(p.north_position, "ptp_autopilot.north_position");
-  ValidatePidParams(p.north_speed, "ptp_autopilot.north_speed");
-  ValidatePidParams(p.north_accel, "ptp_autopilot.north_accel");
-  Require(Positive(p.rate_hz) && p.rate_hz <= 10000.0, "rate_hz");
-  Require(Positive(p.max_speed_mps), "max_speed_mps");
-  Require(Positive(p.max_tilt_rad) && p.max_tilt_rad < std::numbers::pi / 2.0, "max_tilt_rad");
-  Require(std::isfinite(p.yaw_rad), "yaw_rad");
-  Require(Positive(p.position_scale), "position_scale");
-  Require(Positive(p.speed_scale), "speed_scale");
-  Require(Positive(p.accel_scale), "accel_scale");
-  Require(std::isfinite(p.accel_feedforward) && p.accel_feedforward >= 0.0, "accel_feedforward");
-  Require(Positive(p.accel_output_scale), "accel_output_scale");
-}
 
 void AccelToTilt(const Eigen::Vector2d& a_W, double yaw, double* roll, double* pitch) {
   // Heading frame: forward (cos yaw, sin yaw), left (-sin yaw, cos yaw). With ZYX angles the
@@ -49,7 +27,7 @@ void AccelToTilt(const Eigen::Vector2d& a_W, double yaw, double* roll, double* p
 }
 
 PtpAutopilot::PtpAutopilot(const PtpAutopilotParams& params)
-    : params_((ValidatePtpAutopilotParams(params), params)),
+    : params_((ValidateParams("ptp_autopilot", params), params)),
       dt_(1.0 / params_.rate_hz),
       a_max_(kGravity * std::tan(params_.max_tilt_rad)),
       x_position_(params_.x_position),

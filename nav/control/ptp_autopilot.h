@@ -14,8 +14,6 @@
 
 namespace boomerang::nav {
 
-void ValidatePtpAutopilotParams(const PtpAutopilotParams& p);
-
 // Horizontal acceleration (ENU, m/s^2) -> roll/pitch (ZYX Euler, rad) at heading `yaw`
 // that produce it in level flight: pitch = atan(a_fwd / g), roll = -atan(a_left cos(pitch) / g).
 void AccelToTilt(const Eigen::Vector2d& a_W, double yaw, double* roll, double* pitch);

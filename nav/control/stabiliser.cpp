@@ -7,7 +7,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "nav/param_check.h"
 #include "nav/control/attitude.h"
 
 namespace boomerang::nav {
@@ -17,37 +16,10 @@ constexpr double kGravity = 9.80665;   // m/s^2, the thrust model's reference
 constexpr double kMinCosTilt = 0.5;    // tilt compensation stops growing past 60 deg
 constexpr double kNoCap = std::numeric_limits<double>::infinity();
 
-void Require(bool ok, const char* field) { RequireParam(ok, "stabiliser", field); }
-bool Positive(double v) { return PositiveFinite(v); }
-
 }  // namespace
 
-void ValidateStabiliserParams(const StabiliserParams& p) {
-  ValidatePidParams(p.roll_angle, "stabiliser.roll_angle");
-  ValidatePidParams(p.roll_rate, "stabiliser.roll_rate");
-  ValidatePidParams(p.pitch_angle, "stabiliser.pitch_angle");
-  ValidatePidParams(p.pitch_rate, "stabiliser.pitch_rate");
-  ValidatePidParams(p.yaw_angle, "stabiliser.yaw_angle");
-  ValidatePidParams(p.yaw_rate, "stabiliser.yaw_rate");
-  ValidatePidParams(p.height_position, "stabiliser.height_position");
-  ValidatePidParams(p.height_speed, "stabiliser.height_speed");
-  ValidatePidParams(p.height_accel, "stabiliser.height_accel");
-  Require(Positive(p.rate_hz) && p.rate_hz <= 10000.0, "rate_hz");
-  Require(p.hover_power >= 0.0 && p.hover_power <= 1.0, "hover_power");
-  Require(Positive(p.angle_scale), "angle_scale");
-  Require(Positive(p.rate_scale), "rate_scale");
-  Require(Positive(p.height_scale), "height_scale");
-  Require(Positive(p.speed_scale), "speed_scale");
-  Require(Positive(p.accel_scale), "accel_scale");
-  Require(std::isfinite(p.height_accel_feedforward) && p.height_accel_feedforward >= 0.0,
-          "height_accel_feedforward");
-  Require(Positive(p.attitude_output_scale), "attitude_output_scale");
-  Require(Positive(p.collective_output_scale), "collective_output_scale");
-  Require(Positive(p.max_tilt_rad) && p.max_tilt_rad < std::numbers::pi / 2.0, "max_tilt_rad");
-}
-
 Stabiliser::Stabiliser(const StabiliserParams& params)
-    : params_((ValidateStabiliserParams(params), params)),
+    : params_((ValidateParams("stabiliser", params), params)),
       mixer_(params_.mixer),
       dt_(1.0 / params_.rate_hz),
       hover_thrust_n_(mixer_.UniformThrust(params_.hover_power)),

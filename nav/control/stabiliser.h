@@ -20,9 +20,6 @@
 
 namespace boomerang::nav {
 
-// Throws std::invalid_argument naming the field.
-void ValidateStabiliserParams(const StabiliserParams& p);
-
 // Intermediate values of the last Update, for logs and tests.
 struct StabiliserDebug {
   Eigen::Vector3d rate_setpoint = Eigen::Vector3d::Zero();  // rate-loop input units

@@ -6,7 +6,6 @@
 #include <cmath>
 #include <limits>
 
-#include "nav/param_check.h"
 
 namespace boomerang::nav {
 
@@ -56,52 +55,7 @@ const char* ToString(UpdateStatus s) {
   return "?";
 }
 
-void ValidateEskfParams(const EskfParams& p) {
-  auto require = [](bool ok, const char* field) { RequireParam(ok, "eskf", field); };
-  require(PositiveFinite(p.accel_noise_density), "accel_noise_density");
-  require(PositiveFinite(p.gyro_noise_density), "gyro_noise_density");
-  require(NonNegativeFinite(p.accel_bias_random_walk), "accel_bias_random_walk");
-  require(NonNegativeFinite(p.gyro_bias_random_walk), "gyro_bias_random_walk");
-  require(NonNegativeFinite(p.baro_bias_random_walk), "baro_bias_random_walk");
-  require(NonNegativeFinite(p.accel_clip_velocity_sigma_mps), "accel_clip_velocity_sigma_mps");
-  require(PositiveFinite(p.initial_position_sigma_m), "initial_position_sigma_m");
-  require(PositiveFinite(p.initial_height_sigma_m), "initial_height_sigma_m");
-  require(PositiveFinite(p.initial_velocity_sigma_mps), "initial_velocity_sigma_mps");
-  require(PositiveFinite(p.initial_tilt_sigma_rad), "initial_tilt_sigma_rad");
-  require(PositiveFinite(p.initial_yaw_sigma_rad), "initial_yaw_sigma_rad");
-  require(PositiveFinite(p.initial_accel_bias_sigma_mps2), "initial_accel_bias_sigma_mps2");
-  require(PositiveFinite(p.initial_gyro_bias_sigma_radps), "initial_gyro_bias_sigma_radps");
-  require(PositiveFinite(p.initial_baro_bias_sigma_m), "initial_baro_bias_sigma_m");
-  require(PositiveFinite(p.init_accel_sigma_mps2), "init_accel_sigma_mps2");
-  require(PositiveFinite(p.gravity_mps2), "gravity_mps2");
-  require(std::abs(p.mag_declination_rad) <= kPi, "mag_declination_rad");
-  require(std::abs(p.mag_inclination_rad) <= 0.5 * kPi, "mag_inclination_rad");
-  require(PositiveFinite(p.gps_horizontal_sigma_m), "gps_horizontal_sigma_m");
-  require(PositiveFinite(p.gps_vertical_sigma_m), "gps_vertical_sigma_m");
-  require(PositiveFinite(p.gps_min_sigma_m), "gps_min_sigma_m");
-  require(PositiveFinite(p.gps_velocity_sigma_mps), "gps_velocity_sigma_mps");
-  require(NonNegativeFinite(p.gps_bias_sigma_m), "gps_bias_sigma_m");
-  require(PositiveFinite(p.gps_white_sigma_m), "gps_white_sigma_m");
-  require(PositiveFinite(p.gps_bias_time_constant_s), "gps_bias_time_constant_s");
-  require(PositiveFinite(p.gps_position_gate_chi2), "gps_position_gate_chi2");
-  require(PositiveFinite(p.gps_velocity_gate_chi2), "gps_velocity_gate_chi2");
-  require(p.gps_reset_after_rejections >= 0, "gps_reset_after_rejections");
-  require(PositiveFinite(p.baro_sigma_m), "baro_sigma_m");
-  require(PositiveFinite(p.baro_gate_chi2), "baro_gate_chi2");
-  require(p.baro_reset_after_rejections >= 0, "baro_reset_after_rejections");
-  require(PositiveFinite(p.baro_reset_velocity_sigma_mps), "baro_reset_velocity_sigma_mps");
-  require(PositiveFinite(p.mag_heading_sigma_rad), "mag_heading_sigma_rad");
-  require(PositiveFinite(p.mag_gate_chi2), "mag_gate_chi2");
-  require(NonNegativeFinite(p.mag_inclination_tolerance_rad), "mag_inclination_tolerance_rad");
-  require(PositiveFinite(p.position2d_gate_chi2), "position2d_gate_chi2");
-  require(PositiveFinite(p.yaw_gate_chi2), "yaw_gate_chi2");
-  require(PositiveFinite(p.velocity2d_gate_chi2), "velocity2d_gate_chi2");
-  require(p.history_period_s > 0.0 && p.history_period_s <= 0.1, "history_period_s");
-  require(PositiveFinite(p.max_measurement_age_s), "max_measurement_age_s");
-  require(PositiveFinite(p.position_valid_sigma_m), "position_valid_sigma_m");
-}
-
-Eskf::Eskf(const EskfParams& params) : params_((ValidateEskfParams(params), params)) {
+Eskf::Eskf(const EskfParams& params) : params_((ValidateParams("eskf", params), params)) {
   g_W_ = Vector3d(0.0, 0.0, -params_.gravity_mps2);
   const double d = params_.mag_declination_rad;
   mag_north_W_ = Vector3d(std::sin(d), std::cos(d), 0.0);

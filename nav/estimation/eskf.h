@@ -31,11 +31,6 @@ struct GpsUpdateResult {
   UpdateStatus velocity = UpdateStatus::kSkipped;
 };
 
-// Throws std::invalid_argument "eskf.<field> is out of range" for a field outside the
-// range its comment gives. The YAML binding checks first and names the file and line;
-// this guards params built in code.
-void ValidateEskfParams(const EskfParams& p);
-
 class Eskf {
  public:
   static constexpr int kN = 18;  // error-state dimension

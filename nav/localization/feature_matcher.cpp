@@ -4,7 +4,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "nav/localization/hamming.h"
+#include "nav/mapping/hamming.h"
 
 namespace boomerang::nav {
 
@@ -32,14 +32,6 @@ bool Accept(const BestTwo& b, const MatchParams& params) {
   return b.best < params.ratio * b.second;
 }
 }  // namespace
-
-void CheckMatchParams(const MatchParams& p) {
-  if (!(p.gate_radius_m > 0.0 && p.gate_radius_m <= 500.0)) {
-    throw std::invalid_argument("matcher: gate_radius_m must be in (0, 500]");
-  }
-  if (p.max_hamming < 0 || p.max_hamming > 256) throw std::invalid_argument("matcher: max_hamming must be in [0, 256]");
-  if (!(p.ratio > 0.0 && p.ratio <= 1.0)) throw std::invalid_argument("matcher: ratio must be in (0, 1]");
-}
 
 BOOMERANG_POPCNT_CLONES void MatchToMap(const std::vector<GroundFeature>& frame, const GridMap& map,
                                         const MatchParams& params, std::uint32_t max_first_frame,

@@ -21,9 +21,6 @@ struct FeatureMatch {
   int hamming = 0;
 };
 
-// Throws std::invalid_argument for params out of range.
-void CheckMatchParams(const MatchParams& params);
-
 // Against the map: only points first seen before `max_first_frame` count (see
 // MapPoint::first_frame). `out` is cleared first; matches come in query order.
 void MatchToMap(const std::vector<GroundFeature>& frame, const GridMap& map, const MatchParams& params,

@@ -13,18 +13,6 @@ Eigen::Vector2d GroundAlignment::Apply(const Eigen::Vector2d& p) const {
   return center + translation + Eigen::Vector2d(c * d.x() - s * d.y(), s * d.x() + c * d.y());
 }
 
-void CheckAlignmentParams(const AlignmentParams& p) {
-  auto fail = [](const char* what) { throw std::invalid_argument(std::string("alignment: ") + what); };
-  if (!(p.ransac_threshold_m > 0.0 && p.ransac_threshold_m <= 100.0)) fail("ransac_threshold_m must be in (0, 100]");
-  if (p.ransac_iterations < 1 || p.ransac_iterations > 100000) fail("ransac_iterations must be in [1, 100000]");
-  if (!(p.ransac_confidence > 0.0 && p.ransac_confidence < 1.0)) fail("ransac_confidence must be in (0, 1)");
-  if (p.refine_iterations < 0 || p.refine_iterations > 1000) fail("refine_iterations must be in [0, 1000]");
-  if (p.min_inliers < 3 || p.min_inliers > 100000) fail("min_inliers must be in [3, 100000]");
-  if (!(p.min_inlier_ratio >= 0.0 && p.min_inlier_ratio <= 1.0)) fail("min_inlier_ratio must be in [0, 1]");
-  if (!(p.max_scale_error >= 0.0 && p.max_scale_error <= 1.0)) fail("max_scale_error must be in [0, 1]");
-  if (!(p.max_rotation_rad >= 0.0 && p.max_rotation_rad <= M_PI)) fail("max_rotation_rad must be in [0, pi]");
-}
-
 GroundAlignment AlignGround(const std::vector<FeatureMatch>& matches, const Eigen::Vector2d& pivot,
                             const AlignmentParams& params) {
   GroundAlignment a;

@@ -30,8 +30,6 @@ struct GroundAlignment {
   Eigen::Vector2d Apply(const Eigen::Vector2d& p) const;
 };
 
-void CheckAlignmentParams(const AlignmentParams& params);
-
 // `pivot`: a point near the features (the predicted camera position): the fit runs in
 // coordinates relative to it, which keeps OpenCV's single-precision solver exact.
 GroundAlignment AlignGround(const std::vector<FeatureMatch>& matches, const Eigen::Vector2d& pivot,

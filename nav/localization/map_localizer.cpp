@@ -6,23 +6,13 @@
 
 namespace boomerang::nav {
 
-void CheckMapLocalizerParams(const MapLocalizerParams& p) {
-  CheckMatchParams(p.match);
-  CheckAlignmentParams(p.alignment);
-  if (!(p.gate_sigmas >= 0.0 && p.gate_sigmas <= 100.0)) throw std::invalid_argument("localizer: gate_sigmas must be in [0, 100]");
-  if (!(p.max_gate_m > 0.0 && p.max_gate_m <= 500.0)) throw std::invalid_argument("localizer: max_gate_m must be in (0, 500]");
-  if (!(p.min_position_sigma_m > 0.0)) throw std::invalid_argument("localizer: min_position_sigma_m must be > 0");
-  if (!(p.min_yaw_sigma_rad > 0.0)) throw std::invalid_argument("localizer: min_yaw_sigma_rad must be > 0");
-  if (!(p.sigma_inflation >= 1.0)) throw std::invalid_argument("localizer: sigma_inflation must be >= 1");
-}
-
 double TranslationSigma(const GroundAlignment& a, double inflation, double floor_m) {
   const double statistical = a.inliers > 0 ? inflation * a.rms_m / std::sqrt(static_cast<double>(a.inliers)) : 1e9;
   return std::hypot(statistical, floor_m);
 }
 
 MapLocalizer::MapLocalizer(const MapLocalizerParams& params) : params_(params) {
-  CheckMapLocalizerParams(params_);
+  ValidateParams("localizer", params_);
   matches_.reserve(1024);
 }
 

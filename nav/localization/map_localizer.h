@@ -27,8 +27,6 @@ struct PositionFix {
   GroundAlignment alignment;
 };
 
-void CheckMapLocalizerParams(const MapLocalizerParams& params);
-
 class MapLocalizer {
  public:
   explicit MapLocalizer(const MapLocalizerParams& params = {});

@@ -8,16 +8,7 @@
 namespace boomerang::nav {
 
 VisualOdometry::VisualOdometry(const VisualOdometryParams& params) : params_(params) {
-  CheckMatchParams(params_.match);
-  CheckAlignmentParams(params_.alignment);
-  if (!(params_.keyframe_interval_s > 0.0 && params_.keyframe_interval_s <= 5.0)) {
-    throw std::invalid_argument("odometry: keyframe_interval_s must be in (0, 5]");
-  }
-  if (!(params_.min_displacement_sigma_m > 0.0)) throw std::invalid_argument("odometry: min_displacement_sigma_m must be > 0");
-  if (!(params_.displacement_sigma_fraction >= 0.0 && params_.displacement_sigma_fraction <= 1.0)) {
-    throw std::invalid_argument("odometry: displacement_sigma_fraction must be in [0, 1]");
-  }
-  if (!(params_.sigma_inflation >= 1.0)) throw std::invalid_argument("odometry: sigma_inflation must be >= 1");
+  ValidateParams("odometry", params_);
   keyframe_.reserve(1024);
   matches_.reserve(1024);
 }

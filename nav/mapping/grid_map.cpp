@@ -8,17 +8,13 @@
 #include <iterator>
 #include <limits>
 
+#include "nav/mapping/hamming.h"
+
 namespace boomerang::nav {
 namespace {
 
 constexpr std::array<char, 8> kMagic = {'B', 'M', 'R', 'G', 'M', 'A', 'P', '\0'};
 constexpr std::size_t kPointBytes = 8 + 8 + 32 + 4 + 4 + 4;
-
-int Hamming(const std::array<std::uint8_t, 32>& a, const std::array<std::uint8_t, 32>& b) {
-  int bits = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) bits += std::popcount(static_cast<unsigned>(a[i] ^ b[i]));
-  return bits;
-}
 
 // Kept before `b` when a cell is full: seen more often, then stronger.
 bool Keeps(const MapPoint& a, const MapPoint& b) {
@@ -95,20 +91,7 @@ class Reader {
   std::size_t pos_ = 0;
 };
 
-void CheckParams(const GridMapParams& p) {
-  if (!(p.cell_size_m > 0.0 && p.cell_size_m <= 10000.0)) {
-    throw std::invalid_argument("GridMapParams.cell_size_m must be in (0, 10000]");
-  }
-  if (!(p.merge_radius_m >= 0.0 && p.merge_radius_m <= p.cell_size_m)) {
-    throw std::invalid_argument("GridMapParams.merge_radius_m must be in [0, cell_size_m]");
-  }
-  if (p.merge_max_hamming < 0 || p.merge_max_hamming > 256) {
-    throw std::invalid_argument("GridMapParams.merge_max_hamming must be in [0, 256]");
-  }
-  if (p.max_points_per_cell < 1 || p.max_points_per_cell > 1000000) {
-    throw std::invalid_argument("GridMapParams.max_points_per_cell must be in [1, 1000000]");
-  }
-}
+void CheckParams(const GridMapParams& p) { ValidateParams("map", p); }
 
 }  // namespace
 
@@ -156,7 +139,7 @@ GridMap::InsertResult GridMap::Insert(const MapPoint& point) {
         const MapPoint& q = it->second[i];
         const double d2 = (q.p_W - point.p_W).squaredNorm();
         if (d2 > r2) continue;
-        const int bits = Hamming(q.descriptor, point.descriptor);
+        const int bits = HammingDistance(q.descriptor, point.descriptor);
         if (bits > params_.merge_max_hamming) continue;
         if (bits < best_bits || (bits == best_bits && d2 < best_d2)) {
           best_cell = &it->second;

@@ -13,7 +13,10 @@ constexpr double kTouchdownGapMarginM = 0.5;
 
 using msgs::NavState;
 
-Mission::Mission(const MissionParams& params) : params_(params) { events_.reserve(32); }
+Mission::Mission(const MissionParams& params)
+    : params_((ValidateParams("mission", params), params)), land_(params.land) {
+  events_.reserve(32);
+}
 
 void Mission::Transition(NavState to, msgs::TimeNs t, std::string reason) {
   if (to == out_.state) return;
@@ -46,10 +49,9 @@ bool Mission::Reached(const msgs::NavEstimate& est) const {
 void Mission::StartDescent(const msgs::NavEstimate& est, msgs::TimeNs t, std::string reason) {
   // Land where the destination is (home, or the hold point); heights ramp down from here
   // to a little below the ground, so the vehicle settles on its legs instead of hovering.
-  out_.destination_W.z() = -params_.touchdown_height_m;
+  out_.destination_W.z() = -params_.land.touchdown_height_m;
   out_.height_setpoint_m = std::min(out_.height_setpoint_m, est.p_WB.z());
-  touchdown_since_ = -1;
-  ground_contact_since_ = -1;
+  land_.Reset();
   Transition(NavState::kDescend, t, std::move(reason));
 }
 
@@ -114,7 +116,7 @@ const MissionOutput& Mission::Update(const msgs::NavEstimate& est, const LinkSta
     // destination the setpoint goes on sinking, to at most the touchdown gap (and a
     // margin) below the estimate, so the height loop gives up thrust on the ground and
     // the land detector sees it held up. It never climbs back.
-    const double floor_z = std::min(target_z, est.p_WB.z() - params_.touchdown_setpoint_gap_m - kTouchdownGapMarginM);
+    const double floor_z = std::min(target_z, est.p_WB.z() - params_.land.touchdown_setpoint_gap_m - kTouchdownGapMarginM);
     const double next = out_.height_setpoint_m - down;
     out_.height_setpoint_m = next >= floor_z ? next : std::min(out_.height_setpoint_m, floor_z);
   } else {
@@ -169,35 +171,15 @@ const MissionOutput& Mission::Update(const msgs::NavEstimate& est, const LinkSta
       if (msgs::ToSeconds(t - home_reached_t_) >= params_.home_hold_s) StartDescent(est, t, "home reached: landing");
       break;
     case NavState::kDescend: {
-      // On the ground (PX4's land detector): no vertical speed and too little thrust to
-      // fly, so only the ground holds the vehicle up; and either the estimate is at the
-      // ground, or, whatever the barometer says, the setpoint has gone well below it (a
-      // slow height loop lags a descending setpoint by metres in mid-air, which without
-      // the thrust test would look like touchdown).
-      const bool slow = std::abs(est.v_WB.z()) < params_.touchdown_speed_mps;
-      const bool low = est.p_WB.z() < params_.touchdown_height_m && out_.height_setpoint_m <= 0.0;
-      const bool ramp_done = out_.height_setpoint_m <= out_.destination_W.z();
-      const bool held_up = ramp_done && out_.height_setpoint_m < est.p_WB.z() - params_.touchdown_setpoint_gap_m;
-      const bool ground_contact = slow && (low || held_up);
-      if (ground_contact) {
-        if (ground_contact_since_ < 0) ground_contact_since_ = t;
-        const double ramp = msgs::ToSeconds(t - ground_contact_since_) / params_.touchdown_thrust_ramp_s;
-        out_.max_thrust_ratio = std::max(0.0, 1.0 - ramp);
-      } else {
-        ground_contact_since_ = -1;
+      const LandDetection& land =
+          land_.Update(est, out_.height_setpoint_m, out_.destination_W.z(), link.low_thrust, t);
+      out_.max_thrust_ratio = land.max_thrust_ratio;
+      out_.maybe_landed = land.maybe_landed;
+      if (land.landed) {
+        out_.motors_enabled = false;
         out_.max_thrust_ratio = std::numeric_limits<double>::infinity();
-      }
-      out_.maybe_landed = ground_contact && link.low_thrust;
-      if (out_.maybe_landed) {
-        if (touchdown_since_ < 0) touchdown_since_ = t;
-        if (msgs::ToSeconds(t - touchdown_since_) >= params_.touchdown_confirm_s) {
-          out_.motors_enabled = false;
-          out_.max_thrust_ratio = std::numeric_limits<double>::infinity();
-          out_.maybe_landed = false;
-          Transition(NavState::kLanded, t, "touchdown: motors off");
-        }
-      } else {
-        touchdown_since_ = -1;
+        out_.maybe_landed = false;
+        Transition(NavState::kLanded, t, "touchdown: motors off");
       }
       break;
     }

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "nav/mission/land_detector.h"
 #include "nav/mission/mission_params.h"
 #include "rig/base/msgs/estimate.h"
 #include "rig/base/msgs/nav_report.h"
@@ -67,6 +68,7 @@ class Mission {
   void StartReturn(const msgs::NavEstimate& est, msgs::TimeNs t, std::string reason);
 
   MissionParams params_;
+  LandDetector land_;
   MissionOutput out_;
   Eigen::Vector2d home_W_ = Eigen::Vector2d::Zero();
   std::vector<msgs::MissionEvent> events_;
@@ -74,8 +76,6 @@ class Mission {
   msgs::TimeNs start_t_ = 0;
   msgs::TimeNs reached_t_ = -1;        // when the current target was first reached, -1 = not yet
   msgs::TimeNs links_lost_since_ = -1;
-  msgs::TimeNs touchdown_since_ = -1;
-  msgs::TimeNs ground_contact_since_ = -1;
   msgs::TimeNs hold_since_ = 0;
   bool jammed_ = false;
   // The way home, nearest first: the outbound waypoints passed, reversed (retrace).

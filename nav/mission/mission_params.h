@@ -3,11 +3,21 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "nav/mission/land_detector_params.h"
+#include "rig/base/params.h"
+
 namespace boomerang::nav {
 
 struct Waypoint {
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  // m: x east, y north of the take-off point; z height above it
-  double hold_s = 0.0;                            // time to stay once reached, s (>= 0)
+  double hold_s = 0.0;                            // time to stay once reached, s
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("position_m", p_W, "m", Range::Any());
+    a->Required("position_m", "a waypoint needs position_m: [x, y, height]");
+    a->Visit("hold_s", hold_s, "s", Range::NonNegative());
+  }
 };
 
 enum class EndAction { kLand, kReturnAndLand };  // after the last waypoint
@@ -17,43 +27,58 @@ enum class JamAction { kContinue, kHold, kReturnHome };
 // the map has no coverage).
 enum class ReturnRoute { kRetrace, kDirect };
 
+inline const EnumNames<EndAction> kEndActionNames = {{"land", EndAction::kLand},
+                                                     {"return_and_land", EndAction::kReturnAndLand}};
+inline const EnumNames<JamAction> kJamActionNames = {
+    {"continue", JamAction::kContinue}, {"hold", JamAction::kHold}, {"return_home", JamAction::kReturnHome}};
+inline const EnumNames<ReturnRoute> kReturnRouteNames = {{"retrace", ReturnRoute::kRetrace},
+                                                         {"direct", ReturnRoute::kDirect}};
+
 struct MissionParams {
-  double takeoff_height_m = 10.0;          // m above take-off, > 0
-  double climb_speed_mps = 2.0;            // height-setpoint ramp on take-off, > 0
-  double descent_speed_mps = 1.0;          // height-setpoint ramp when landing, > 0
+  double takeoff_height_m = 10.0;          // m above take-off
+  double climb_speed_mps = 2.0;            // height-setpoint ramp on take-off
+  double descent_speed_mps = 1.0;          // height-setpoint ramp when landing
   // Below this estimated height the landing ramp slows to land_speed_mps (PX4's
   // MPC_LAND_ALT2 and MPC_LAND_SPEED), so the ground never comes at the full descent
-  // speed. m, >= 0; 0 = off, the default: without GPS the last metres are flown on
+  // speed. m; 0 = off, the default: without GPS the last metres are flown on
   // inertial dead reckoning, and 5 m at 0.7 m/s moved the landing 0.25 m further from
   // home at the median of 52 Monte Carlo trials (two beyond 5 m). The touchdown is safe
   // without it (clip-aware filter, land detector on thrust).
   double land_slow_height_m = 0.0;
-  double land_speed_mps = 0.7;             // m/s, > 0; never faster than descent_speed_mps
-  double acceptance_radius_m = 1.0;        // waypoint reached within this horizontal distance, > 0
-  double acceptance_height_m = 1.0;        // ... and this vertical distance, > 0
+  double land_speed_mps = 0.7;             // m/s; never faster than descent_speed_mps
+  double acceptance_radius_m = 1.0;        // waypoint reached within this horizontal distance
+  double acceptance_height_m = 1.0;        // ... and this vertical distance
   std::vector<Waypoint> route;             // outbound waypoints, in order
   EndAction end_action = EndAction::kLand;
   JamAction on_jam = JamAction::kHold;
   ReturnRoute return_route = ReturnRoute::kRetrace;
   // Over home, hold this long before the descent (the map fixes settle on the take-off
-  // point), s, >= 0.
+  // point), s.
   double home_hold_s = 5.0;
   double jam_confirm_s = 2.0;              // GPS fix and RC link both lost this long => jammed, s
   double jam_hold_s = 60.0;                // with kHold: hold this long, then land where it is, s
-  double touchdown_height_m = 0.3;         // below this (estimated) the drone is near the ground, m
-  double touchdown_speed_mps = 0.3;        // ... and slower than this vertically
-  double touchdown_confirm_s = 0.5;        // ... for this long => motors off, landed
-  // Also landed: the height setpoint this far below the estimate while the vehicle no
-  // longer descends (the ground holds it up, whatever the barometer says), m, > 0.
-  double touchdown_setpoint_gap_m = 1.0;
-  // On ground contact (slower than touchdown_speed_mps where the ground would stop the
-  // vehicle: at the ground, or held up that far above the setpoint) the collective's cap
-  // falls from the hover thrust to zero over this long, s, > 0. So a slow height loop
-  // (the paper's) cannot keep the vehicle skating over the ground at hover thrust
-  // (PX4 cuts the thrust at ground contact); in the air the descent it starts ends
-  // the contact, and the cap goes.
-  double touchdown_thrust_ramp_s = 1.0;
+  LandDetectorParams land;                 // the touchdown test (its keys sit beside these)
   double max_mission_s = 600.0;            // the nav aborts (lands in place) past this, s
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("takeoff_height_m", takeoff_height_m, "m", Range::Positive());
+    a->Visit("climb_speed_mps", climb_speed_mps, "m/s", Range::Positive());
+    a->Visit("descent_speed_mps", descent_speed_mps, "m/s", Range::Positive());
+    a->Visit("land_slow_height_m", land_slow_height_m, "m", Range::NonNegative());
+    a->Visit("land_speed_mps", land_speed_mps, "m/s", Range::Positive());
+    a->Visit("acceptance_radius_m", acceptance_radius_m, "m", Range::Positive());
+    a->Visit("acceptance_height_m", acceptance_height_m, "m", Range::Positive());
+    a->Items("route", route);
+    a->Enum("end_action", end_action, kEndActionNames);
+    a->Enum("on_jam", on_jam, kJamActionNames);
+    a->Enum("return_route", return_route, kReturnRouteNames);
+    a->Visit("home_hold_s", home_hold_s, "s", Range::NonNegative());
+    a->Visit("jam_confirm_s", jam_confirm_s, "s", Range::NonNegative());
+    a->Visit("jam_hold_s", jam_hold_s, "s", Range::NonNegative());
+    a->Inline(land);
+    a->Visit("max_mission_s", max_mission_s, "s", Range::Positive());
+  }
 };
 
 }  // namespace boomerang::nav

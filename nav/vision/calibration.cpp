@@ -6,21 +6,9 @@
 
 namespace boomerang::nav {
 
-namespace {
-
-void Validate(const CalibrationParams& p) {
-  if (p.max_iterations < 1 || p.max_iterations > 10000) {
-    throw std::invalid_argument("CalibrationParams.max_iterations must be in [1, 10000]");
-  }
-  if (!(p.epsilon > 0.0 && p.epsilon < 1.0)) throw std::invalid_argument("CalibrationParams.epsilon must be in (0, 1)");
-  if (p.min_views < 3 || p.min_views > 1000) throw std::invalid_argument("CalibrationParams.min_views must be in [3, 1000]");
-}
-
-}  // namespace
-
 CalibrationResult Calibrate(const std::vector<CalibrationView>& views, cv::Size image_size,
                             const CalibrationParams& params) {
-  Validate(params);
+  ValidateParams("calibration", params);
   if (image_size.width <= 0 || image_size.height <= 0) {
     throw CalibrationError("calibration: image size " + std::to_string(image_size.width) + "x" +
                            std::to_string(image_size.height) + " is invalid");

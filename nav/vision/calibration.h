@@ -9,6 +9,7 @@
 
 #include "nav/vision/camera_intrinsics.h"
 #include "rig/base/bad_input.h"
+#include "rig/base/params.h"
 
 namespace boomerang::nav {
 
@@ -29,13 +30,24 @@ struct CalibrationParams {
   bool fix_aspect_ratio = false;
   // Hold the principal point at the image centre (as cv::calibrateCamera initialises it).
   bool fix_principal_point = false;
-  // Levenberg-Marquardt termination: at most max_iterations ([1, 10000]) or a relative
-  // change below epsilon ((0, 1)).
+  // Levenberg-Marquardt termination: at most max_iterations or a relative change below
+  // epsilon.
   int max_iterations = 200;
   double epsilon = 1e-12;
-  // Fewest views with the board found. [3, 1000]; more, with the board in every part of
+  // Fewest views with the board found; more, with the board in every part of
   // the frame (corners included), constrain distortion far better.
   int min_views = 3;
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("fix_k3", fix_k3);
+    a->Visit("fix_tangential", fix_tangential);
+    a->Visit("fix_aspect_ratio", fix_aspect_ratio);
+    a->Visit("fix_principal_point", fix_principal_point);
+    a->Visit("max_iterations", max_iterations, "", Range::Between(1, 10000));
+    a->Visit("epsilon", epsilon, "", Range{0.0, 1.0, true, true});
+    a->Visit("min_views", min_views, "", Range::Between(3, 1000));
+  }
 };
 
 // One image with the target found: matching object (target frame, m) and image (px) points.

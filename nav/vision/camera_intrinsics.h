@@ -6,6 +6,8 @@
 // the OpenCV views the vision code calls OpenCV with.
 #include <Eigen/Core>
 
+#include "rig/base/params.h"
+
 namespace boomerang::nav {
 
 struct CameraIntrinsics {
@@ -23,6 +25,17 @@ struct CameraIntrinsics {
   double p1() const { return distortion[2]; }
   double p2() const { return distortion[3]; }
   double k3() const { return distortion[4]; }
+
+  // Derived: the rig gives the nav the scenario's camera as a calibration would (with the
+  // scenario's calibration_error); a camera file gives it from a real calibration.
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Derived("width", width, "px", Range::Between(1, 8192), "camera.width");
+    a->Derived("height", height, "px", Range::Between(1, 8192), "camera.height");
+    a->Check(fx() > 0.0 && fy() > 0.0, "fx", "fx and fy must be > 0");
+    a->Check(camera_matrix.allFinite() && distortion.allFinite(), "camera_matrix",
+             "the camera matrix and the distortion must be finite");
+  }
 };
 
 }  // namespace boomerang::nav

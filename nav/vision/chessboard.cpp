@@ -40,19 +40,8 @@ double MinSpacing(const std::vector<cv::Point2f>& c, int cols, int rows) {
 
 }  // namespace
 
-void ValidateChessboardParams(const ChessboardParams& p) {
-  auto require = [](bool ok, const std::string& what) {
-    if (!ok) throw std::invalid_argument("ChessboardParams." + what);
-  };
-  require(p.cols >= 2 && p.cols <= 64, "cols = " + std::to_string(p.cols) + ": must be in [2, 64]");
-  require(p.rows >= 2 && p.rows <= 64, "rows = " + std::to_string(p.rows) + ": must be in [2, 64]");
-  require(p.square_m > 0.0 && std::isfinite(p.square_m), "square_m must be > 0");
-  require(p.subpix_window_px >= 1 && p.subpix_window_px <= 30, "subpix_window_px must be in [1, 30]");
-  require(p.max_detect_side_px >= 320, "max_detect_side_px must be >= 320");
-}
-
 std::vector<cv::Point3f> ChessboardObjectPoints(const ChessboardParams& params) {
-  ValidateChessboardParams(params);
+  ValidateParams("chessboard", params);
   std::vector<cv::Point3f> points;
   points.reserve(static_cast<std::size_t>(params.cols * params.rows));
   for (int j = 0; j < params.rows; ++j) {
@@ -64,7 +53,7 @@ std::vector<cv::Point3f> ChessboardObjectPoints(const ChessboardParams& params) 
 }
 
 std::optional<std::vector<cv::Point2f>> FindChessboard(const cv::Mat& image, const ChessboardParams& params) {
-  ValidateChessboardParams(params);
+  ValidateParams("chessboard", params);
   if (image.empty()) throw std::invalid_argument("FindChessboard: empty image");
   const cv::Mat grey = ToGrey(image);
   const cv::Size pattern(params.cols, params.rows);

@@ -6,28 +6,37 @@
 #include <optional>
 #include <vector>
 
+#include "rig/base/params.h"
+
 namespace boomerang::nav {
 
 struct ChessboardParams {
-  // Inner corners (where four squares meet) per row and per column. [2, 64] each. A board
+  // Inner corners (where four squares meet) per row and per column. A board
   // of 10 x 7 squares has 9 x 6 inner corners. cols != rows makes its orientation unique.
   int cols = 9;
   int rows = 6;
-  // Side of one square, m. > 0. Only scales the board poses; the intrinsics do not depend on it.
+  // Side of one square, m. Only scales the board poses; the intrinsics do not depend on it.
   double square_m = 0.025;
-  // Half-size of cornerSubPix's search window, px. [1, 30]. Shrunk per image to 0.4 of
+  // Half-size of cornerSubPix's search window, px. Shrunk per image to 0.4 of
   // the smallest spacing between neighbouring corners, so the window never holds two.
   int subpix_window_px = 5;
   // Images with a side longer than this are searched at reduced size (the detector is
-  // slow on big photographs), then refined at full size. >= 320.
+  // slow on big photographs), then refined at full size.
   int max_detect_side_px = 1280;
   // Use cv::findChessboardCornersSB (sector-based; more robust to blur and noise)
   // instead of cv::findChessboardCorners.
   bool sector_based = false;
-};
 
-// Throws std::invalid_argument for a field out of range.
-void ValidateChessboardParams(const ChessboardParams& params);
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("cols", cols, "", Range::Between(2, 64));
+    a->Visit("rows", rows, "", Range::Between(2, 64));
+    a->Visit("square_m", square_m, "m", Range::Positive());
+    a->Visit("subpix_window_px", subpix_window_px, "px", Range::Between(1, 30));
+    a->Visit("max_detect_side_px", max_detect_side_px, "px", Range::AtLeast(320));
+    a->Visit("sector_based", sector_based);
+  }
+};
 
 // The inner corners in the board frame, m: (i * square, j * square, 0), i along a row
 // (fastest), j down the columns: the order FindChessboard returns the image points in.

@@ -48,28 +48,12 @@ std::string NameList() {
 
 }  // namespace
 
-const std::vector<std::string>& FeatureDetector::DetectorNames() {
-  static const std::vector<std::string> names = {"ORB",   "FAST",  "GFTT",  "SIFT", "MSER", "AGAST",
-                                                 "BRISK", "AKAZE", "KAZE", "STAR", "HARRIS"};
-  return names;
-}
+const std::vector<std::string>& FeatureDetector::DetectorNames() { return kDetectorNames; }
 
 FeatureDetector::FeatureDetector(const FeatureDetectorParams& params) : params_(params) {
-  if (params.max_features < 1 || params.max_features > 100000) {
-    throw std::invalid_argument("FeatureDetectorParams.max_features must be in [1, 100000]");
-  }
-  if (!(params.min_distance_px >= 0.0 && params.min_distance_px <= 1000.0)) {
-    throw std::invalid_argument("FeatureDetectorParams.min_distance_px must be in [0, 1000]");
-  }
-  if (params.grid_cols < 1 || params.grid_cols > 64 || params.grid_rows < 1 || params.grid_rows > 64) {
-    throw std::invalid_argument("FeatureDetectorParams.grid_cols and grid_rows must be in [1, 64]");
-  }
+  ValidateParams("detector", params);
   // Candidates before thinning: enough that thinning and the grid still find max_features.
   const int candidates = std::min(4 * params.max_features, 400000);
-  if (params.fast_threshold < 1 || params.fast_threshold > 255 || params.min_fast_threshold < 1 ||
-      params.max_fast_threshold > 255 || params.min_fast_threshold > params.max_fast_threshold) {
-    throw std::invalid_argument("FeatureDetectorParams: fast thresholds must be in [1, 255], min <= max");
-  }
   fast_threshold_ = params.fast_threshold;
   max_candidates_ = candidates;
   orb_ = cv::ORB::create(candidates, 1.2f, 8, 31, 0, 2, cv::ORB::HARRIS_SCORE, 31, params.fast_threshold);

@@ -14,10 +14,7 @@ GroundProjector::GroundProjector(const CameraIntrinsics& intrinsics, const Groun
   if (!(intrinsics.fx() > 0.0 && intrinsics.fy() > 0.0)) {
     throw std::invalid_argument("GroundProjector: focal lengths must be > 0");
   }
-  if (!(params.min_depression_rad >= 0.0 && params.min_depression_rad < std::numbers::pi / 2.0)) {
-    throw std::invalid_argument("GroundProjectorParams.min_depression_rad must be in [0, pi/2)");
-  }
-  if (!params.p_BC.allFinite()) throw std::invalid_argument("GroundProjectorParams.p_BC must be finite");
+  ValidateParams("projection", params);
   min_down_ = std::sin(params.min_depression_rad);
 }
 

@@ -52,19 +52,7 @@ cv::Mat StarDetector::OctagonMask(int m, int n) {
 }
 
 StarDetector::StarDetector(const StarDetectorParams& params) : params_(params) {
-  if (params.max_size < 8 || params.max_size > 45) {
-    throw std::invalid_argument("StarDetectorParams.max_size must be in [8, 45]");
-  }
-  if (!(params.response_threshold >= 0.0 && params.response_threshold <= 255.0)) {
-    throw std::invalid_argument("StarDetectorParams.response_threshold must be in [0, 255]");
-  }
-  if (!(params.line_threshold_projected >= 4.0 && params.line_threshold_projected <= 1000.0) ||
-      !(params.line_threshold_binarized >= 4.0 && params.line_threshold_binarized <= 1000.0)) {
-    throw std::invalid_argument("StarDetectorParams line thresholds must be in [4, 1000]");
-  }
-  if (params.suppress_nonmax_size < 3 || params.suppress_nonmax_size > 31 || params.suppress_nonmax_size % 2 == 0) {
-    throw std::invalid_argument("StarDetectorParams.suppress_nonmax_size must be odd, in [3, 31]");
-  }
+  ValidateParams("star", params);
   for (const StarScale& s : AllScales()) {
     if (s.Reach() <= params.max_size) scales_.push_back(s);
   }

@@ -33,22 +33,34 @@
 #include <string>
 #include <vector>
 
+#include "rig/base/params.h"
+
 namespace boomerang::nav {
 
 struct StarDetectorParams {
   // Largest filter: the outer octagon reaches at most this far from the centre, px (as
-  // OpenCV's maxSize, whose largest pattern at 45 reaches 45 px). [8, 45]: with 45 the
+  // OpenCV's maxSize, whose largest pattern at 45 reaches 45 px). With 45 the
   // outer octagons are 9, 11, 13, 17, 23, 27, 35, 45, 57, 71, 91 px wide.
   int max_size = 45;
-  // Least |mean(centre) - mean(surround)| of a keypoint, grey levels (0-255). [0, 255].
+  // Least |mean(centre) - mean(surround)| of a keypoint, grey levels (0-255).
   double response_threshold = 30.0;
   // Largest trace^2/det of the response's gradient moment matrix; more is an edge. The
-  // ratio is 4 for a round blob. [4, 1000].
+  // ratio is 4 for a round blob.
   double line_threshold_projected = 10.0;
-  // The same ratio with the gradient components replaced by their signs. [4, 1000].
+  // The same ratio with the gradient components replaced by their signs.
   double line_threshold_binarized = 8.0;
-  // Side of the square window of the non-maximum suppression, px, odd. [3, 31].
+  // Side of the square window of the non-maximum suppression, px, odd.
   int suppress_nonmax_size = 5;
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("max_size", max_size, "px", Range::Between(8, 45));
+    a->Visit("response_threshold", response_threshold, "grey levels", Range::Between(0, 255));
+    a->Visit("line_threshold_projected", line_threshold_projected, "", Range::Between(4, 1000));
+    a->Visit("line_threshold_binarized", line_threshold_binarized, "", Range::Between(4, 1000));
+    a->Visit("suppress_nonmax_size", suppress_nonmax_size, "px", Range::Between(3, 31));
+    a->Check(suppress_nonmax_size % 2 == 1, "suppress_nonmax_size", "must be odd");
+  }
 };
 
 // One scale of the filter bank: inner and outer octagons, each given as (m, n) — m the

@@ -10,10 +10,7 @@ namespace boomerang::nav {
 cv::Matx33d UndistortedCameraMatrix(const CameraIntrinsics& intrinsics, const UndistorterParams& params) {
   const cv::Size size = CvImageSize(intrinsics);
   if (size.width <= 0 || size.height <= 0) throw std::invalid_argument("Undistorter: image size of 0");
-  if (params.alpha > 1.0) throw std::invalid_argument("UndistorterParams.alpha must be < 0 or in [0, 1]");
-  if (params.border_grey < 0 || params.border_grey > 255) {
-    throw std::invalid_argument("UndistorterParams.border_grey must be in [0, 255]");
-  }
+  ValidateParams("undistort", params);
   cv::Matx33d m = CvCameraMatrix(intrinsics);
   if (params.alpha >= 0.0) {
     const cv::Mat k(CvCameraMatrix(intrinsics)), d(CvDistortion(intrinsics));

@@ -15,13 +15,7 @@ CameraIntrinsics Pinhole(const CameraIntrinsics& calibrated, const cv::Matx33d& 
 }
 
 const VisionFrontendParams& Checked(const VisionFrontendParams& p) {
-  if (!(p.clahe_clip_limit >= 0.0 && p.clahe_clip_limit <= 40.0)) {
-    throw std::invalid_argument("vision frontend: clahe_clip_limit must be in [0, 40]");
-  }
-  if (p.clahe_tiles < 1 || p.clahe_tiles > 64) throw std::invalid_argument("vision frontend: clahe_tiles must be in [1, 64]");
-  if (!(p.min_height_m > 0.0 && p.min_height_m <= 10000.0)) {
-    throw std::invalid_argument("vision frontend: min_height_m must be in (0, 10000]");
-  }
+  ValidateParams("frontend", p);
   return p;
 }
 }  // namespace

@@ -4,6 +4,7 @@
 #include "nav/vision/feature_detector_params.h"
 #include "nav/vision/ground_projection_params.h"
 #include "nav/vision/undistorter_params.h"
+#include "rig/base/params.h"
 
 namespace boomerang::nav {
 
@@ -12,6 +13,8 @@ namespace boomerang::nav {
 // of the front end's instructions at 640x480; the descriptors then see straight lines
 // straight).
 enum class UndistortMode { kKeypoints, kFrame };
+inline const EnumNames<UndistortMode> kUndistortModeNames = {{"keypoints", UndistortMode::kKeypoints},
+                                                             {"frame", UndistortMode::kFrame}};
 
 struct VisionFrontendParams {
   // ORB with an adaptive FAST threshold: over busy ground it rises (ORB's cost grows
@@ -21,14 +24,26 @@ struct VisionFrontendParams {
   UndistorterParams undistort;
   UndistortMode undistort_mode = UndistortMode::kKeypoints;
   GroundProjectorParams projection;
-  // CLAHE clip limit; 0 turns contrast equalisation off. [0, 40].
+  // CLAHE clip limit; 0 turns contrast equalisation off.
   double clahe_clip_limit = 2.0;
-  // CLAHE tiles across the frame (each way). [1, 64].
+  // CLAHE tiles across the frame (each way).
   int clahe_tiles = 8;
   // A two-axis gimbal holds the camera level: only the body's yaw turns it.
   bool gimbal_level = false;
-  // Below this camera height above the ground nothing is projected, m. (0, 10000].
+  // Below this camera height above the ground nothing is projected, m.
   double min_height_m = 2.0;
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Inline(detector);
+    a->Enum("undistort", undistort_mode, kUndistortModeNames);
+    a->Inline(undistort, "undistort_");
+    a->Inline(projection);
+    a->Visit("clahe_clip_limit", clahe_clip_limit, "", Range::Between(0, 40));
+    a->Visit("clahe_tiles", clahe_tiles, "", Range::Between(1, 64));
+    a->Derived("gimbal_level", gimbal_level, "", Range::Any(), "camera.mount.gimbal_level");
+    a->Visit("min_height_m", min_height_m, "m", Range::Above(0, 10000));
+  }
 };
 
 }  // namespace boomerang::nav

@@ -5,17 +5,11 @@
 #include <limits>
 
 #include "physics/sensors/isa.h"
-#include "physics/sensors/param_check.h"
 
 namespace boomerang::physics {
 
 Barometer::Barometer(const BarometerParams& params, Rng rng) : params_(params), rng_(rng) {
-  constexpr const char* kName = "barometer";
-  RequirePositiveFinite(kName, "rate_hz", params.rate_hz);
-  RequireInRange(kName, "ground_altitude_m", params.ground_altitude_m, -500.0, 9000.0);
-  RequireNonNegativeFinite(kName, "noise_sigma_pa", params.noise_sigma_pa);
-  RequireNonNegativeFinite(kName, "bias_rw_density", params.bias_rw_density);
-  RequireInRange(kName, "offset_pa", params.offset_pa, -1e5, 1e5);
+  ValidateParams("barometer", params);
   drift_step_pa_ = params.bias_rw_density / std::sqrt(params.rate_hz);
 }
 

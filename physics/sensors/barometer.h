@@ -5,6 +5,7 @@
 #include "physics/truth.h"
 #include "rig/base/msgs/sensors.h"
 #include "rig/base/rng.h"
+#include "rig/base/params.h"
 
 namespace boomerang::physics {
 
@@ -26,6 +27,15 @@ struct BarometerParams {
   // Constant pressure offset, Pa (any finite value): the part's absolute error (MS5611
   // ±150 Pa at 25 °C) or a non-standard sea-level pressure. 0: an ISA day, a perfect part.
   double offset_pa = 0.0;
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("rate_hz", rate_hz, "Hz", Range::Positive());
+    a->Derived("ground_altitude_m", ground_altitude_m, "m", Range::Between(-400, 11000), "environment.ground_altitude_m");
+    a->Visit("noise_sigma_pa", noise_sigma_pa, "Pa", Range::NonNegative());
+    a->Visit("bias_rw_density", bias_rw_density, "Pa/sqrt(s)", Range::NonNegative());
+    a->Visit("offset_pa", offset_pa, "Pa", Range::Between(-1e5, 1e5));
+  }
 };
 
 class Barometer {

@@ -3,22 +3,11 @@
 #include <cmath>
 #include <cstdint>
 
-#include "physics/sensors/param_check.h"
 
 namespace boomerang::physics {
 
 Gps::Gps(const GpsParams& params, Rng rng) : params_(params), rng_(rng) {
-  constexpr const char* kName = "gps";
-  RequirePositiveFinite(kName, "rate_hz", params.rate_hz);
-  RequireInRange(kName, "latency_s", params.latency_s, 0.0, 1.0);
-  RequireNonNegativeFinite(kName, "horizontal_white_sigma_m", params.horizontal_white_sigma_m);
-  RequireNonNegativeFinite(kName, "horizontal_gm_sigma_m", params.horizontal_gm_sigma_m);
-  RequireNonNegativeFinite(kName, "vertical_white_sigma_m", params.vertical_white_sigma_m);
-  RequireNonNegativeFinite(kName, "vertical_gm_sigma_m", params.vertical_gm_sigma_m);
-  RequirePositiveFinite(kName, "gm_time_constant_s", params.gm_time_constant_s);
-  RequireNonNegativeFinite(kName, "velocity_sigma_mps", params.velocity_sigma_mps);
-  RequireNonNegativeFinite(kName, "reacquisition_s", params.reacquisition_s);
-  RequireInRange(kName, "satellites", params.satellites, 0, 255);
+  ValidateParams("gps", params);
 
   const double dt = 1.0 / params.rate_hz;
   gm_[0] = GaussMarkov(params.horizontal_gm_sigma_m, params.gm_time_constant_s, dt);

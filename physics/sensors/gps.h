@@ -10,6 +10,7 @@
 #include "rig/base/msgs/sensors.h"
 #include "rig/base/msgs/time.h"
 #include "rig/base/rng.h"
+#include "rig/base/params.h"
 
 namespace boomerang::physics {
 
@@ -43,6 +44,20 @@ struct GpsParams {
   double reacquisition_s = 2.0;
   // Satellites reported with a fix. [0, 255].
   int satellites = 12;
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("rate_hz", rate_hz, "Hz", Range::Positive());
+    a->Visit("latency_s", latency_s, "s", Range::Between(0, 1));
+    a->Visit("horizontal_white_sigma_m", horizontal_white_sigma_m, "m", Range::NonNegative());
+    a->Visit("horizontal_gm_sigma_m", horizontal_gm_sigma_m, "m", Range::NonNegative());
+    a->Visit("vertical_white_sigma_m", vertical_white_sigma_m, "m", Range::NonNegative());
+    a->Visit("vertical_gm_sigma_m", vertical_gm_sigma_m, "m", Range::NonNegative());
+    a->Visit("gm_time_constant_s", gm_time_constant_s, "s", Range::Positive());
+    a->Visit("velocity_sigma_mps", velocity_sigma_mps, "m/s", Range::NonNegative());
+    a->Visit("reacquisition_s", reacquisition_s, "s", Range::NonNegative());
+    a->Visit("satellites", satellites, "", Range::Between(0, 255));
+  }
 };
 
 class Gps {

@@ -7,9 +7,7 @@
 namespace boomerang::physics {
 
 GpsSpoofer::GpsSpoofer(const GpsSpooferParams& params) : params_(params) {
-  if (!(params.start_time_s >= 0.0)) throw std::invalid_argument("spoofer: start_time_s must be >= 0");
-  if (!(params.ramp_s >= 0.0)) throw std::invalid_argument("spoofer: ramp_s must be >= 0");
-  if (!params.offset_m.allFinite()) throw std::invalid_argument("spoofer: offset_m must be finite");
+  ValidateParams("spoofer", params);
 }
 
 Eigen::Vector2d GpsSpoofer::OffsetAt(msgs::TimeNs t) const {

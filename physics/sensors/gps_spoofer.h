@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 
 #include "rig/base/msgs/sensors.h"
+#include "rig/base/params.h"
 
 namespace boomerang::physics {
 
@@ -14,6 +15,14 @@ struct GpsSpooferParams {
   double start_time_s = 0.0;                            // s, >= 0
   Eigen::Vector2d offset_m = Eigen::Vector2d::Zero();   // east, north, m
   double ramp_s = 0.0;                                  // s to reach the offset, >= 0 (0: a jump)
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("enabled", enabled);
+    a->Visit("offset_m", offset_m, "m", Range::Any());
+    a->Visit("start_time_s", start_time_s, "s", Range::Between(0, 9e9));
+    a->Visit("ramp_s", ramp_s, "s", Range::NonNegative());
+  }
 };
 
 class GpsSpoofer {

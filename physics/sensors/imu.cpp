@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "physics/sensors/param_check.h"
 
 namespace boomerang::physics {
 
@@ -35,16 +34,7 @@ std::uint8_t ClippedAxes(const Eigen::Vector3d& v, double range) {
 }  // namespace
 
 Imu::Imu(const ImuParams& params, Rng rng) : params_(params), rng_(rng) {
-  constexpr const char* kName = "imu";
-  RequirePositiveFinite(kName, "rate_hz", params.rate_hz);
-  RequireNonNegativeFinite(kName, "accel_noise_density", params.accel_noise_density);
-  RequireNonNegativeFinite(kName, "accel_bias_rw_density", params.accel_bias_rw_density);
-  RequireNonNegativeFinite(kName, "accel_bias_initial_sigma", params.accel_bias_initial_sigma);
-  RequireNonNegativeFinite(kName, "accel_range", params.accel_range);
-  RequireNonNegativeFinite(kName, "gyro_noise_density", params.gyro_noise_density);
-  RequireNonNegativeFinite(kName, "gyro_bias_rw_density", params.gyro_bias_rw_density);
-  RequireNonNegativeFinite(kName, "gyro_bias_initial_sigma", params.gyro_bias_initial_sigma);
-  RequireNonNegativeFinite(kName, "gyro_range", params.gyro_range);
+  ValidateParams("imu", params);
 
   // A white process of density N sampled at rate f has per-sample sigma N·√f; a random
   // walk of density K advances by K·√(1/f) per sample.

@@ -6,6 +6,7 @@
 #include "physics/truth.h"
 #include "rig/base/msgs/sensors.h"
 #include "rig/base/rng.h"
+#include "rig/base/params.h"
 
 namespace boomerang::physics {
 
@@ -38,6 +39,19 @@ struct ImuParams {
   double gyro_bias_initial_sigma = 0.1 * 0.017453292519943295;
   // Gyroscope full scale, rad/s: readings clip to ±this. >= 0; 0 means no clipping.
   double gyro_range = 2000.0 * 0.017453292519943295;
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("rate_hz", rate_hz, "Hz", Range::Positive());
+    a->Visit("accel_noise_density", accel_noise_density, "m/s^2/sqrt(Hz)", Range::NonNegative());
+    a->Visit("accel_bias_rw_density", accel_bias_rw_density, "m/s^3/sqrt(Hz)", Range::NonNegative());
+    a->Visit("accel_bias_initial_sigma", accel_bias_initial_sigma, "m/s^2", Range::NonNegative());
+    a->Visit("accel_range", accel_range, "m/s^2", Range::NonNegative());
+    a->Visit("gyro_noise_density", gyro_noise_density, "rad/s/sqrt(Hz)", Range::NonNegative());
+    a->Visit("gyro_bias_rw_density", gyro_bias_rw_density, "rad/s^2/sqrt(Hz)", Range::NonNegative());
+    a->Visit("gyro_bias_initial_sigma", gyro_bias_initial_sigma, "rad/s", Range::NonNegative());
+    a->Visit("gyro_range", gyro_range, "rad/s", Range::NonNegative());
+  }
 };
 
 class Imu {

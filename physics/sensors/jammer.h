@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "rig/base/msgs/time.h"
+#include "rig/base/params.h"
 
 namespace boomerang::physics {
 
@@ -32,6 +33,20 @@ struct JammerParams {
   // What it takes away.
   bool jams_gps = true;
   bool jams_rc = true;
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("enabled", enabled);
+    a->Visit("center_m", center_W, "m", Range::Any(), VectorShape::kXyOrXyz);
+    a->Visit("radius_m", radius_m, "m", Range::NonNegative());
+    a->Visit("start_time_s", start_time_s, "s", Range::Between(0, 9e9));
+    a->Visit("end_time_s", end_time_s, "s", Range::NonNegative().OrInfinite());
+    a->Check(end_time_s >= start_time_s, "end_time_s", "must not be before start_time_s");
+    a->Visit("switch_on_distance_m", switch_on_distance_m, "m", Range::NonNegative());
+    a->Derived("switch_on_origin_W", switch_on_origin_W, "m", Range::Any(), "home.position_m");
+    a->Visit("jams_gps", jams_gps);
+    a->Visit("jams_rc", jams_rc);
+  }
 };
 
 class Jammer {

@@ -3,7 +3,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "physics/sensors/param_check.h"
 
 namespace boomerang::physics {
 
@@ -12,13 +11,7 @@ constexpr double kDegToRad = 0.017453292519943295;
 }  // namespace
 
 Magnetometer::Magnetometer(const MagnetometerParams& params, Rng rng) : params_(params), rng_(rng) {
-  constexpr const char* kName = "magnetometer";
-  RequirePositiveFinite(kName, "rate_hz", params.rate_hz);
-  RequireInRange(kName, "field_intensity_T", params.field_intensity_T, 0.0, 1e-4);
-  RequireInRange(kName, "declination_deg", params.declination_deg, -180.0, 180.0);
-  RequireInRange(kName, "inclination_deg", params.inclination_deg, -90.0, 90.0);
-  RequireNonNegativeFinite(kName, "noise_sigma_T", params.noise_sigma_T);
-  if (!params.hard_iron_bias_T.allFinite()) throw std::invalid_argument("magnetometer.hard_iron_bias_T must be finite");
+  ValidateParams("magnetometer", params);
   field_W_ = FieldInWorld(params);
 }
 

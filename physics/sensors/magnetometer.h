@@ -7,6 +7,7 @@
 #include "physics/truth.h"
 #include "rig/base/msgs/sensors.h"
 #include "rig/base/rng.h"
+#include "rig/base/params.h"
 
 namespace boomerang::physics {
 
@@ -28,6 +29,16 @@ struct MagnetometerParams {
   // Constant hard-iron offset in the body frame, tesla (any value). Zero: a calibrated
   // compass. A residual of ~1 µT is typical after calibration next to motor wiring.
   Eigen::Vector3d hard_iron_bias_T = Eigen::Vector3d::Zero();
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("rate_hz", rate_hz, "Hz", Range::Positive());
+    a->Visit("field_intensity_T", field_intensity_T, "T", Range::Above(0, 1e-4));
+    a->Visit("declination_deg", declination_deg, "deg", Range::Between(-180, 180));
+    a->Visit("inclination_deg", inclination_deg, "deg", Range::Between(-90, 90));
+    a->Visit("noise_sigma_T", noise_sigma_T, "T", Range::NonNegative());
+    a->Visit("hard_iron_bias_T", hard_iron_bias_T, "T", Range::Any());
+  }
 };
 
 class Magnetometer {

@@ -1,11 +1,9 @@
 #include "physics/sensors/rc_link.h"
 
-#include "physics/sensors/param_check.h"
-
 namespace boomerang::physics {
 
 RcLink::RcLink(const RcLinkParams& params) : params_(params) {
-  RequirePositiveFinite("rc_link", "rate_hz", params.rate_hz);
+  ValidateParams("rc_link", params);
 }
 
 msgs::RcFrame RcLink::Sample(const Truth& truth, bool jammed, bool return_home_switch) {

@@ -4,6 +4,7 @@
 // last switch position it received (a "hold" failsafe), and link_ok tells the autopilot.
 #include "physics/truth.h"
 #include "rig/base/msgs/sensors.h"
+#include "rig/base/params.h"
 
 namespace boomerang::physics {
 
@@ -11,6 +12,11 @@ namespace boomerang::physics {
 struct RcLinkParams {
   // Frame rate, Hz. (0, physics rate]; must divide the physics rate.
   double rate_hz = 50.0;
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("rate_hz", rate_hz, "Hz", Range::Positive());
+  }
 };
 
 class RcLink {

@@ -1,7 +1,7 @@
 #pragma once
 // Everything a user can get wrong (a file, a key, a value, an option) is a BadInput, or
 // derives from one: the command line maps it to exit code 2, anything else to 1, in one
-// place (tools/main.cpp). The message says what is wrong and where: the file, the line
+// place (tools/exit_codes.h). The message says what is wrong and where: the file, the line
 // and the key when there is one.
 #include <stdexcept>
 #include <string>

@@ -1,7 +1,9 @@
 #include "rig/config/config_node.h"
 
 #include <cmath>
+#include <algorithm>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 namespace boomerang::rig {
@@ -18,11 +20,29 @@ std::string FormatError(const std::string& file, int line, const std::string& ke
   return os.str();
 }
 
-std::string ToText(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
+std::string ToText(double v) { return Range::Text(v); }
+
+// YAML requires the keys of a mapping to be unique; yaml-cpp keeps every pair and finds
+// the first, so a key appended at the end of a file (a second `duration_s:`, a second
+// `control:`) would be silently ignored.
+void RejectDuplicateKeys(const YAML::Node& n, const std::string& file) {
+  if (n.IsSequence()) {
+    for (const YAML::Node& item : n) RejectDuplicateKeys(item, file);
+    return;
+  }
+  if (!n.IsMap()) return;
+  std::map<std::string, int> first_line;
+  for (auto it = n.begin(); it != n.end(); ++it) {
+    const std::string key = it->first.IsScalar() ? it->first.Scalar() : std::string();
+    const int line = it->first.Mark().line + 1;
+    const auto [seen, inserted] = first_line.emplace(key, line);
+    if (!inserted) {
+      throw ConfigError(file, line, key,
+                        "given twice in one mapping, at lines " + std::to_string(seen->second) + " and " +
+                            std::to_string(line) + " (YAML keys must be unique)");
+    }
+    RejectDuplicateKeys(it->second, file);
+  }
 }
 }  // namespace
 
@@ -46,6 +66,7 @@ ConfigNode ConfigNode::FromString(const std::string& text, const std::string& na
   }
   if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   if (!root.IsMap()) throw ConfigError(name, root.Mark().line + 1, "", "the top level must be a mapping");
+  RejectDuplicateKeys(root, name);
   return ConfigNode(root, name, "");
 }
 
@@ -93,32 +114,29 @@ YAML::Node ConfigNode::Lookup(const std::string& key) {
 
 void ConfigNode::Skip(const std::string& key) { used_->insert(key); }
 
-double ConfigNode::ReadDouble(const YAML::Node& n, const std::string& key) const {
+double ConfigNode::ReadDouble(const YAML::Node& n, const std::string& key, bool infinite_ok) const {
   if (!n.IsScalar()) throw MakeError(n, Dotted(key), "expected a number");
   double v = 0.0;
-  if (!YAML::convert<double>::decode(n, v) || n.Tag() == "!") {
-    throw MakeError(n, Dotted(key), "expected a number, got '" + n.Scalar() + "'");
+  const std::string& text = n.Scalar();
+  if (infinite_ok && (text == "inf" || text == "+inf" || text == "-inf")) {
+    v = text == "-inf" ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
+  } else if (!YAML::convert<double>::decode(n, v) || n.Tag() == "!") {
+    throw MakeError(n, Dotted(key), "expected a number, got '" + text + "'");
   }
-  if (!std::isfinite(v)) throw MakeError(n, Dotted(key), "must be finite");
+  if (!infinite_ok && !std::isfinite(v)) throw MakeError(n, Dotted(key), "must be finite");
   return v;
 }
 
 void ConfigNode::CheckRange(double v, Range range, const YAML::Node& n, const std::string& key) const {
-  if (v < range.min || v > range.max) {
-    std::string bounds;
-    if (std::isinf(range.max)) {
-      bounds = (range.min == std::numeric_limits<double>::min()) ? "> 0" : ">= " + ToText(range.min);
-    } else {
-      bounds = "in [" + ToText(range.min) + ", " + ToText(range.max) + "]";
-    }
-    throw MakeError(n, Dotted(key), "value " + ToText(v) + " out of range: must be " + bounds);
+  if (!range.Contains(v)) {
+    throw MakeError(n, Dotted(key), "value " + ToText(v) + " out of range: must be " + range.Describe());
   }
 }
 
 void ConfigNode::Get(const std::string& key, double& out, Range range) {
   const YAML::Node n = Lookup(key);
   if (!n.IsDefined()) return;
-  const double v = ReadDouble(n, key);
+  const double v = ReadDouble(n, key, range.infinite_ok);
   CheckRange(v, range, n, key);
   out = v;
 }
@@ -182,6 +200,25 @@ void ConfigNode::GetChoice(const std::string& key, std::string& out, const std::
   Fail(key, "'" + v + "' is not one of: " + list);
 }
 
+void ConfigNode::GetChoices(const std::string& key, std::vector<std::string>& out,
+                            const std::vector<std::string>& choices) {
+  const YAML::Node n = Lookup(key);
+  if (!n.IsDefined()) return;
+  if (!n.IsSequence()) throw MakeError(n, Dotted(key), "expected a list");
+  std::vector<std::string> v;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    if (!n[i].IsScalar()) throw MakeError(n[i], Dotted(key), "expected a list of names");
+    const std::string& item = n[i].Scalar();
+    if (std::find(choices.begin(), choices.end(), item) == choices.end()) {
+      std::string list;
+      for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
+      throw MakeError(n[i], Dotted(key), "'" + item + "' is not one of: " + list);
+    }
+    v.push_back(item);
+  }
+  out = std::move(v);
+}
+
 void ConfigNode::Get(const std::string& key, std::vector<double>& out, Range range) {
   const YAML::Node n = Lookup(key);
   if (!n.IsDefined()) return;
@@ -195,11 +232,26 @@ void ConfigNode::Get(const std::string& key, std::vector<double>& out, Range ran
   out = std::move(v);
 }
 
-void ConfigNode::Get(const std::string& key, Eigen::Vector3d& out, Range range) {
+void ConfigNode::Get(const std::string& key, Eigen::Vector3d& out, Range range, VectorShape shape) {
   const YAML::Node n = Lookup(key);
   if (!n.IsDefined()) return;
-  if (!n.IsSequence() || n.size() != 3) throw MakeError(n, Dotted(key), "expected [x, y, z]");
-  for (int i = 0; i < 3; ++i) {
+  const bool xy_ok = shape == VectorShape::kXyOrXyz;
+  if (!n.IsSequence() || !(n.size() == 3 || (xy_ok && n.size() == 2))) {
+    throw MakeError(n, Dotted(key), xy_ok ? "expected [x, y] or [x, y, z]" : "expected [x, y, z]");
+  }
+  Eigen::Vector3d v = Eigen::Vector3d::Zero();
+  for (int i = 0; i < static_cast<int>(n.size()); ++i) {
+    v[i] = ReadDouble(n[i], key);
+    CheckRange(v[i], range, n[i], key);
+  }
+  out = v;
+}
+
+void ConfigNode::Get(const std::string& key, Eigen::Vector2d& out, Range range) {
+  const YAML::Node n = Lookup(key);
+  if (!n.IsDefined()) return;
+  if (!n.IsSequence() || n.size() != 2) throw MakeError(n, Dotted(key), "expected [x, y]");
+  for (int i = 0; i < 2; ++i) {
     const double x = ReadDouble(n[i], key);
     CheckRange(x, range, n[i], key);
     out[i] = x;

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "rig/base/bad_input.h"
+#include "rig/base/params.h"
 
 namespace boomerang::rig {
 
@@ -30,21 +31,12 @@ class ConfigError : public BadInput {
   std::string key_;
 };
 
-// Closed interval a value must lie in.
-struct Range {
-  double min = -std::numeric_limits<double>::infinity();
-  double max = std::numeric_limits<double>::infinity();
-  static Range AtLeast(double v) { return {v, std::numeric_limits<double>::infinity()}; }
-  static Range Positive() { return {std::numeric_limits<double>::min(), std::numeric_limits<double>::infinity()}; }
-  static Range NonNegative() { return AtLeast(0.0); }
-  static Range Between(double lo, double hi) { return {lo, hi}; }
-};
-
 // A YAML mapping being bound into a struct. Keys are read with Get(); Finish() then
 // rejects every key that nobody read. Missing keys keep the struct's in-class default.
 class ConfigNode {
  public:
-  // Loads and parses a file; a missing file or a syntax error is a ConfigError.
+  // Loads and parses a file; a missing file, a syntax error or a key given twice in one
+  // mapping (YAML requires unique keys; yaml-cpp would keep the first) is a ConfigError.
   static ConfigNode LoadFile(const std::string& path);
   static ConfigNode FromString(const std::string& text, const std::string& name);
 
@@ -63,10 +55,12 @@ class ConfigNode {
   void Get(const std::string& key, std::uint64_t& out);
   void Get(const std::string& key, bool& out);
   void Get(const std::string& key, std::string& out);
-  // A string that must be one of `choices`.
+  // A string that must be one of `choices`; a list of such strings.
   void GetChoice(const std::string& key, std::string& out, const std::vector<std::string>& choices);
-  // [x, y, z]
-  void Get(const std::string& key, Eigen::Vector3d& out, Range range = {});
+  void GetChoices(const std::string& key, std::vector<std::string>& out, const std::vector<std::string>& choices);
+  // [x, y, z] (or [x, y], z = 0, where the shape allows it); [x, y]
+  void Get(const std::string& key, Eigen::Vector3d& out, Range range = {}, VectorShape shape = VectorShape::kXyz);
+  void Get(const std::string& key, Eigen::Vector2d& out, Range range = {});
   void Get(const std::string& key, std::vector<double>& out, Range range = {});
 
   // A nested mapping; absent keys give an empty mapping so defaults stay.
@@ -92,7 +86,7 @@ class ConfigNode {
   ConfigNode Derived(YAML::Node node, std::string path) const;
   std::string Dotted(const std::string& key) const;
   int LineOf(const YAML::Node& n) const;
-  double ReadDouble(const YAML::Node& n, const std::string& key) const;
+  double ReadDouble(const YAML::Node& n, const std::string& key, bool infinite_ok = false) const;
   void CheckRange(double v, Range range, const YAML::Node& n, const std::string& key) const;
 
   YAML::Node node_;

@@ -9,6 +9,7 @@
 #if BOOMERANG_WITH_EGL
 #include "render/camera_model.h"
 #endif
+#include "rig/config/param_binder.h"
 #include "rig/config/render_config.h"
 #include "rig/rate.h"
 #include "nav/vision/camera_intrinsics_cv.h"
@@ -17,7 +18,6 @@ namespace boomerang::rig {
 
 namespace {
 namespace fs = std::filesystem;
-constexpr double kDegToRad = 0.017453292519943295;
 
 // Line of a dotted key in the tree, 0 if absent.
 int LineOfKey(const YAML::Node& root, const std::string& dotted) {
@@ -34,6 +34,14 @@ int LineOfKey(const YAML::Node& root, const std::string& dotted) {
   return n.Mark().line >= 0 ? n.Mark().line + 1 : 0;
 }
 
+// An airframe file holds the airframe's keys, and a name and description of itself.
+void BindAirframeFile(const std::string& path, physics::AirframeParams& p) {
+  ConfigNode file = ConfigNode::LoadFile(path);
+  file.Skip("name");
+  file.Skip("description");
+  Bind(file, p);
+}
+
 void BindAirframeSection(ConfigNode& root, Scenario& s) {
   if (!root.Has("airframe")) return;
   const YAML::Node& a = root.yaml()["airframe"];
@@ -41,8 +49,7 @@ void BindAirframeSection(ConfigNode& root, Scenario& s) {
   if (a.IsScalar()) {  // airframe: path/to/file.yaml
     root.Skip("airframe");
     s.airframe_file = (base / a.Scalar()).lexically_normal().string();
-    ConfigNode file = ConfigNode::LoadFile(s.airframe_file);
-    BindAirframe(file, s.airframe);
+    BindAirframeFile(s.airframe_file, s.airframe);
     return;
   }
   ConfigNode node = root.Child("airframe");  // airframe: {file: ..., overrides...}
@@ -50,10 +57,11 @@ void BindAirframeSection(ConfigNode& root, Scenario& s) {
   node.Get("file", file);
   if (!file.empty()) {
     s.airframe_file = (base / file).lexically_normal().string();
-    ConfigNode from_file = ConfigNode::LoadFile(s.airframe_file);
-    BindAirframe(from_file, s.airframe);
+    BindAirframeFile(s.airframe_file, s.airframe);
   }
-  BindAirframe(node, s.airframe);
+  node.Skip("name");
+  node.Skip("description");
+  Bind(node, s.airframe);
 }
 
 std::string Relative(const Scenario& s, const std::string& file) {
@@ -62,26 +70,13 @@ std::string Relative(const Scenario& s, const std::string& file) {
 
 void BindCameraSection(ConfigNode& root, Scenario& s) {
   ConfigNode node = root.Child("camera");
-  s.camera.file = Relative(s, "../cameras/imx219_640x480.yaml");
+  // The camera file first (the shipped IMX219 by default), the scenario's keys on top.
   std::string file;
   node.Get("file", file);
-  if (!file.empty()) s.camera.file = Relative(s, file);
-  if (fs::exists(s.camera.file) || !file.empty()) s.camera.params = LoadCameraParams(s.camera.file);
-  node.Get("enabled", s.camera.enabled);
-  ConfigNode blackout = node.Child("blackout");
-  blackout.Get("start_s", s.camera.blackout_start_s, Range::NonNegative());
-  blackout.Get("duration_s", s.camera.blackout_duration_s, Range::NonNegative());
-  blackout.Finish();
-  ConfigNode calib = node.Child("calibration_error");
-  calib.Get("focal_scale", s.camera.calibration_error.focal_scale, Range::Between(0.5, 2.0));
-  std::vector<double> pp;
-  calib.Get("principal_point_px", pp, Range::Between(-1000, 1000));
-  if (!pp.empty()) {
-    if (pp.size() != 2) calib.Fail("principal_point_px", "expected [dx, dy]");
-    s.camera.calibration_error.principal_point_px = Eigen::Vector2d(pp[0], pp[1]);
-  }
-  calib.Finish();
-  BindCameraParams(node, s.camera.params);  // keys on top of the file; rejects unknown ones
+  const std::string path = Relative(s, file.empty() ? "../cameras/imx219_640x480.yaml" : file);
+  if (fs::exists(path) || !file.empty()) s.camera.params = LoadCameraParams(path);
+  Bind(node, s.camera);
+  s.camera.file = path;
 }
 
 void BindWorldSection(ConfigNode& root, Scenario& s) {
@@ -98,8 +93,11 @@ void BindWorldSection(ConfigNode& root, Scenario& s) {
   node.Get("file", file);
   if (!file.empty()) s.world_file = Relative(s, file);
   if (fs::exists(s.world_file) || !file.empty()) s.world = LoadWorldParams(s.world_file);
-  if (node.yaml().size() > (file.empty() ? 0u : 1u)) BindWorldParams(node, s.world);
-  else node.Finish();
+  if (node.yaml().size() > (file.empty() ? 0u : 1u)) {
+    BindWorldParams(node, s.world);
+  } else {
+    node.Finish();
+  }
 }
 
 void BindControl(ConfigNode& root, Scenario& s) {
@@ -110,9 +108,9 @@ void BindControl(ConfigNode& root, Scenario& s) {
   s.gain_profile = profile;
   s.nav.gains = nav::GainProfileByName(profile);
   ConfigNode stab = control.Child("stabiliser");
-  BindStabiliser(stab, s.nav.gains.stabiliser);
+  Bind(stab, s.nav.gains.stabiliser);
   ConfigNode ap = control.Child("autopilot");
-  BindAutopilot(ap, s.nav.gains.autopilot);
+  Bind(ap, s.nav.gains.autopilot);
   control.Finish();
 }
 
@@ -141,8 +139,8 @@ void DeriveNavParams(Scenario& s) {
   s.sensors.barometer.ground_altitude_m = s.environment.ground_altitude_m;
   nav::EskfParams& e = s.nav.estimator.eskf;
   e.gravity_mps2 = s.environment.gravity_mps2;
-  e.mag_declination_rad = s.sensors.magnetometer.declination_deg * kDegToRad;
-  e.mag_inclination_rad = s.sensors.magnetometer.inclination_deg * kDegToRad;
+  e.mag_declination_rad = s.sensors.magnetometer.declination_deg * kRadPerDeg;
+  e.mag_inclination_rad = s.sensors.magnetometer.inclination_deg * kRadPerDeg;
   s.nav.imu_rate_hz = s.sensors.imu.rate_hz;
 
   // The camera the nav believes it has: the scenario's model, as a calibration would give
@@ -163,13 +161,13 @@ void DeriveNavParams(Scenario& s) {
     const render::BrownConrady& k = model.distortion();
     SetDistortion(v.camera, cv::Vec<double, 5>(k.k1, k.k2, k.p1, k.p2, k.k3));
     v.camera_rate_hz = s.camera.params.rate_hz;
-    v.frontend.projection.p_BC = s.camera.params.p_BC;
-    v.frontend.gimbal_level = s.camera.params.gimbal_level;
+    v.frontend.projection.p_BC = s.camera.params.mount.p_BC;
+    v.frontend.gimbal_level = s.camera.params.mount.gimbal_level;
   }
 #else
   v.enabled = false;  // no renderer, no frames (the camera task reports it)
 #endif
-  s.nav.gains.autopilot.yaw_rad = s.home.yaw_deg * kDegToRad;
+  s.nav.gains.autopilot.yaw_rad = s.home.yaw_deg * kRadPerDeg;
 }
 
 void CheckRates(const ConfigNode& root, const Scenario& s) {
@@ -217,49 +215,27 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   Scenario s;
   s.path = path;
   s.name = fs::path(path).stem().string();
-  root.Get("name", s.name);
-  root.Get("description", s.description);
-  root.Get("physics_rate_hz", s.physics_rate_hz, Range::Between(1, 100000));
-  if (1'000'000'000 % s.physics_rate_hz != 0) root.Fail("physics_rate_hz", "must divide one second into whole nanoseconds");
-  root.Get("duration_s", s.duration_s, Range::Between(1e-3, 1e6));
-  root.Get("seed", s.seed);
+  ParamBinder top(root);
+  s.Serialize(&top);  // name, description, physics_rate_hz, duration_s, seed
 
   BindAirframeSection(root, s);
-  ConfigNode home = root.Child("home");
-  std::vector<double> home_xy;
-  home.Get("position_m", home_xy);
-  if (!home_xy.empty()) {
-    if (home_xy.size() != 2) home.Fail("position_m", "expected [x, y]");
-    s.home.position_m = Eigen::Vector2d(home_xy[0], home_xy[1]);
-  }
-  home.Get("yaw_deg", s.home.yaw_deg, Range::Between(-360, 360));
-  home.Finish();
-
-  ConfigNode env = root.Child("environment");
-  BindEnvironment(env, s.environment);
-  ConfigNode sensors = root.Child("sensors");
-  BindSensors(sensors, s.sensors);
-  ConfigNode jammer = root.Child("jammer");
-  BindJammer(jammer, s.jammer);
+  top.Section("home", s.home);
+  top.Section("environment", s.environment);
+  top.Section("sensors", s.sensors);
+  ScaleSensorNoise(s.sensors, s.sensors.noise_scale, s.sensors.bias_scale);
+  // Placing a jammer (center_m) or a spoofer (offset_m) turns it on unless said otherwise.
+  if (root.Child("jammer").Has("center_m")) s.jammer.enabled = true;
+  top.Section("jammer", s.jammer);
   s.jammer.switch_on_origin_W = s.home.position_m;
-  ConfigNode spoofer = root.Child("spoofer");
-  BindSpoofer(spoofer, s.spoofer);
+  s.spoofer.enabled = root.Child("spoofer").Has("offset_m");
+  top.Section("spoofer", s.spoofer);
   BindControl(root, s);
-  ConfigNode est = root.Child("estimator");
-  BindEstimator(est, s.nav.estimator);
-  ConfigNode mission = root.Child("mission");
-  BindMission(mission, s.nav.mission);
-  ConfigNode nav = root.Child("nav");
-  nav.Get("filter_rate_hz", s.nav.filter_rate_hz, Range::Positive());
-  nav.Get("arm_delay_s", s.nav.arm_delay_s, Range::NonNegative());
-  ConfigNode vision = nav.Child("vision");
-  BindVisualNavigation(vision, s.nav.vision);
-  nav.Finish();
+  top.Section("estimator", s.nav.estimator);
+  top.Section("mission", s.nav.mission);
+  top.Section("nav", s.nav);
   BindCameraSection(root, s);
   BindWorldSection(root, s);
-  ConfigNode record = root.Child("record");
-  record.Get("rate_hz", s.record.rate_hz, Range::Positive());
-  record.Finish();
+  top.Section("record", s.record);
   root.Skip("trials");  // Monte Carlo variations: read by tools/trials, not part of one flight
   root.Finish();
 

@@ -56,13 +56,13 @@ TEST_CASE("Calibrated intrinsics override the optics", "[render][camera]") {
 TEST_CASE("An image size of 0 is an input error", "[render][camera]") {
   CameraParams p;
   p.width = 0;
-  CHECK_THROWS_AS(CameraModel(p), InputError);
+  CHECK_THROWS_AS(CameraModel(p), boomerang::ParamError);
   p.width = 640;
   p.height = 9000;
-  CHECK_THROWS_AS(CameraModel(p), InputError);
+  CHECK_THROWS_AS(CameraModel(p), boomerang::ParamError);
   p.height = 480;
   p.focal_length_mm = 0.0;
-  CHECK_THROWS_AS(CameraModel(p), InputError);
+  CHECK_THROWS_AS(CameraModel(p), boomerang::ParamError);
 }
 
 TEST_CASE("A contrast of 0, 5 or NaN (outside 0 < c <= 4) is rejected, naming the field", "[render][camera]") {
@@ -71,7 +71,7 @@ TEST_CASE("A contrast of 0, 5 or NaN (outside 0 < c <= 4) is rejected, naming th
     p.contrast = contrast;
     try {
       CameraModel{p};
-    } catch (const std::invalid_argument& e) {
+    } catch (const boomerang::ParamError& e) {
       return e.what();
     }
     return "";
@@ -79,8 +79,8 @@ TEST_CASE("A contrast of 0, 5 or NaN (outside 0 < c <= 4) is rejected, naming th
   for (double bad : {0.0, -1.0, 5.0, std::numeric_limits<double>::quiet_NaN()}) {
     INFO(bad);
     const std::string e = error_of(bad);
-    CHECK(e.find("CameraParams.contrast") != std::string::npos);
-    CHECK(e.find("(0, 4]") != std::string::npos);
+    CHECK(e.find("camera.contrast = ") == 0);
+    CHECK(e.find("must be in (0, 4]") != std::string::npos);
   }
   CHECK(error_of(4.0).empty());
   CHECK(error_of(0.25).empty());
@@ -155,8 +155,8 @@ TEST_CASE("Nadir mount: the camera looks down and the image top points forward",
 
 TEST_CASE("The gimbal keeps the camera level and the mount offset applies", "[render][camera]") {
   CameraParams p;
-  p.gimbal_level = true;
-  p.p_BC = Eigen::Vector3d(0.1, 0.0, -0.05);
+  p.mount.gimbal_level = true;
+  p.mount.p_BC = Eigen::Vector3d(0.1, 0.0, -0.05);
   const CameraModel cam(p);
   const Eigen::Isometry3d X_WB = boomerang::render::PoseFromXyzRpy(1, 2, 30, 0.2, -0.15, 0.7);
   const Eigen::Isometry3d X_WC = cam.CameraPose(X_WB);
@@ -164,5 +164,5 @@ TEST_CASE("The gimbal keeps the camera level and the mount offset applies", "[re
   // Yaw kept: the image top (-y_C) points along the body's heading.
   const Eigen::Vector3d up_image = X_WC.linear() * Eigen::Vector3d(0, -1, 0);
   CHECK(std::atan2(up_image.y(), up_image.x()) == Approx(0.7));
-  CHECK((X_WC.translation() - (X_WB.translation() + X_WB.linear() * p.p_BC)).norm() < 1e-12);
+  CHECK((X_WC.translation() - (X_WB.translation() + X_WB.linear() * p.mount.p_BC)).norm() < 1e-12);
 }

@@ -31,5 +31,5 @@ TEST_CASE("Noise channels are equalised quantiles", "[render][generated]") {
 TEST_CASE("The world size is range-checked", "[render][generated]") {
   GeneratedWorldParams p;
   p.size_m = 50.0;
-  CHECK_THROWS_AS(GeneratedWorld(p), std::invalid_argument);
+  CHECK_THROWS_AS(GeneratedWorld(p), boomerang::ParamError);
 }

@@ -4,7 +4,7 @@
 
 using boomerang::rig::ConfigError;
 using boomerang::rig::ConfigNode;
-using boomerang::rig::Range;
+using boomerang::Range;
 
 namespace {
 std::string ErrorOf(const std::function<void()>& f) {
@@ -89,4 +89,18 @@ TEST_CASE("ApplyOverride sets nested keys", "[config]") {
   gains.Get("profile", p);
   CHECK(p == "paper");
   CHECK_THROWS_AS(boomerang::rig::ApplyOverride(root.yaml(), "novalue"), ConfigError);
+}
+
+TEST_CASE("A key given twice in one mapping is an error naming both lines", "[config]") {
+  // yaml-cpp keeps both pairs and finds the first, so the second would be ignored.
+  CHECK(ErrorOf([] { ConfigNode::FromString("a: 1\nb: 2\na: 3\n", "t.yaml"); }) ==
+        "t.yaml:3: key 'a': given twice in one mapping, at lines 1 and 3 (YAML keys must be unique)");
+  // In a nested mapping, in a flow mapping, and in a mapping inside a sequence.
+  CHECK(ErrorOf([] { ConfigNode::FromString("s:\n  x: 1\n  x: 2\n", "t.yaml"); }).find("t.yaml:3: key 'x'") == 0);
+  CHECK(ErrorOf([] { ConfigNode::FromString("s: {x: 1, y: 2, x: 3}\n", "t.yaml"); }).find("key 'x': given twice") !=
+        std::string::npos);
+  CHECK(ErrorOf([] { ConfigNode::FromString("r:\n  - {p: 1}\n  - {p: 2, p: 3}\n", "t.yaml"); }).find("key 'p'") !=
+        std::string::npos);
+  // The same key in two different mappings is fine.
+  CHECK(ErrorOf([] { ConfigNode::FromString("s: {x: 1}\nt: {x: 2}\n", "t.yaml"); }).empty());
 }

@@ -5,6 +5,10 @@ if(BOOMERANG_WITH_EGL)
   add_subdirectory(trials)
 endif()
 
+# docs/parameters.md against the parameter lists (`boomerang params`).
+add_test(NAME params_doc COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/params_doc_test.sh $<TARGET_FILE:boomerang> ${PROJECT_SOURCE_DIR})
+set_tests_properties(params_doc PROPERTIES LABELS tools)
+
 # The command line, end to end: exit codes, messages, files, determinism.
 add_test(NAME cli_contract COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:boomerang> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_contract PROPERTIES LABELS tools)

@@ -63,7 +63,7 @@ else
 fi
 
 expect_bad "unknown detector" "unknown detector 'BLOB'" --detectors FAST,blob --out "$W/x"
-expect_bad "unknown family" "unknown family 'zoom'" --world generated --families zoom --detectors FAST --out "$W/x"
+expect_bad "unknown family" "pairs.families: 'zoom' is not one of: rotation" --world generated --families zoom --detectors FAST --out "$W/x"
 expect_bad "pair without H" "--pair needs --homography" --pair "$W/f.png" "$W/f.png" --out "$W/x"
 expect_bad "missing H file" "/no/such/H: cannot open file" --pair "$W/f.png" "$W/f.png" --homography /no/such/H --out "$W/x"
 expect_bad "missing image" "/no/such.png: cannot read the image" --pair /no/such.png "$W/f.png" --homography "$W/H1to1p" --out "$W/x"

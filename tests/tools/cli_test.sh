@@ -23,6 +23,22 @@ expect_bad "missing file" "/no/such.yaml: cannot open file" fly /no/such.yaml --
 expect_bad "wrong type" "--set: key 'duration_s': expected a number, got 'long'" fly "$H" --out "$W/o" --set duration_s=long
 expect_bad "unknown benchmark" "no benchmark" bench nosuch --help
 expect_bad "missing option" "--out" fly "$H"
+# YAML keys are unique: a key given twice (here appended at the end, where yaml-cpp would
+# silently keep the first) is an error naming both lines.
+cp "$H" "$W/twice.yaml"; first=$(grep -n '^duration_s:' "$W/twice.yaml" | cut -d: -f1)
+printf '\nduration_s: 5\n' >>"$W/twice.yaml"; second=$(wc -l <"$W/twice.yaml")
+expect_bad "duplicate key" "twice.yaml:$second: key 'duration_s': given twice in one mapping, at lines $first and $second" \
+  fly "$W/twice.yaml" --out "$W/o"
+cp "$H" "$W/section.yaml"; printf '\ncontrol: {profile: paper}\n' >>"$W/section.yaml"
+expect_bad "duplicate section" "key 'control': given twice in one mapping" fly "$W/section.yaml" --out "$W/o"
+printf 'type: generated\nseed: 3\nseed: 4\n' >"$W/world.yaml"
+expect_bad "duplicate key in a world" "world.yaml:3: key 'seed': given twice in one mapping, at lines 2 and 3" \
+  fly "$H" --out "$W/o" --set world="$W/world.yaml"
+printf 'width: 320\nmount: {p_BC: [0, 0, 0], p_BC: [1, 0, 0]}\n' >"$W/cam.yaml"
+expect_bad "duplicate key in a camera" "key 'p_BC': given twice in one mapping" \
+  render --world generated --pose 0,0,100,0,0,0 --camera "$W/cam.yaml" --out "$W/f.png"
+expect_bad "a nav.vision key out of range" "key 'nav.vision.match_ratio': value 0 out of range: must be in (0, 1]" \
+  fly "$H" --out "$W/o" --set nav.vision.match_ratio=0
 
 if "$B" fly "$H" --out "$W/a" --seed 3 --set duration_s=12 --quiet && "$B" fly "$H" --out "$W/b" --seed 3 --set duration_s=12 --quiet; then
   for f in summary.json trajectory.csv trajectory.png events.jsonl; do

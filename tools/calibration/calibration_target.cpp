@@ -18,20 +18,6 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 double Rad(double deg) { return deg * kPi / 180.0; }
 
-void Validate(const CalibrationTargetParams& p) {
-  auto require = [](bool ok, const std::string& what) {
-    if (!ok) throw std::invalid_argument("CalibrationTargetParams." + what);
-  };
-  require(p.cols >= 2 && p.cols <= 40 && p.rows >= 2 && p.rows <= 40, "cols, rows must be in [2, 40]");
-  require(p.cols != p.rows, "cols must differ from rows (the board's orientation must be unique)");
-  require(p.square_m > 0.0 && p.square_m <= 100.0, "square_m must be in (0, 100]");
-  require(p.texels_per_square >= 16 && p.texels_per_square <= 512, "texels_per_square must be in [16, 512]");
-  require(p.margin_squares >= 1 && p.margin_squares <= 8, "margin_squares must be in [1, 8]");
-  for (int g : {p.black_grey, p.white_grey, p.fill_grey}) require(g >= 0 && g <= 255, "grey levels must be in [0, 255]");
-  require(p.margin_px >= 1.0 && p.margin_px <= 50.0, "margin_px must be in [1, 50]");
-  require(p.noise_sigma >= 0.0 && p.noise_sigma <= 64.0, "noise_sigma must be in [0, 64]");
-}
-
 // The board's outer outline (the squares' outer corners) in the world, m.
 std::vector<Eigen::Vector3d> Outline(const CalibrationTargetParams& p) {
   const double hx = 0.5 * (p.cols + 1) * p.square_m, hy = 0.5 * (p.rows + 1) * p.square_m;
@@ -136,7 +122,7 @@ std::vector<CalibrationViewPlan> DefaultCalibrationPlan() {
 }
 
 cv::Mat MakeChessboardTexture(const CalibrationTargetParams& p) {
-  Validate(p);
+  ValidateParams("calibration_target", p);
   const int t = p.texels_per_square;
   const int nx = p.cols + 1 + 2 * p.margin_squares, ny = p.rows + 1 + 2 * p.margin_squares;
   cv::Mat image(ny * t, nx * t, CV_8UC3, cv::Scalar::all(p.white_grey));
@@ -154,7 +140,7 @@ cv::Mat MakeChessboardTexture(const CalibrationTargetParams& p) {
 CalibrationTarget::CalibrationTarget(const render::CameraParams& camera, const CalibrationTargetParams& params,
                                      const std::vector<CalibrationViewPlan>& plan)
     : camera_(camera), params_(params) {
-  Validate(params_);
+  ValidateParams("calibration_target", params_);
   if (plan.empty()) throw std::invalid_argument("CalibrationTarget: empty view plan");
   for (std::size_t i = 0; i < plan.size(); ++i) {
     const CalibrationViewPlan& v = plan[i];

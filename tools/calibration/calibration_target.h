@@ -26,29 +26,46 @@
 #include "render/camera_model.h"
 #include "render/renderer.h"
 #include "rig/base/msgs/image.h"
+#include "rig/base/params.h"
 
 namespace boomerang::tools {
 
 struct CalibrationTargetParams {
-  // Inner corners per row and per column. [2, 40]; cols != rows.
+  // Inner corners per row and per column; cols != rows.
   int cols = 9;
   int rows = 6;
-  // Side of one square, m. (0, 100]. Only scales the poses (the camera's distance).
+  // Side of one square, m. Only scales the poses (the camera's distance).
   double square_m = 0.025;
-  // Texture resolution, texels per square side. [16, 512]. Well above the squares'
+  // Texture resolution, texels per square side. Well above the squares'
   // size in the frame (<= ~60 px), so edges are anti-aliased by mipmapping, not blocky.
   int texels_per_square = 128;
-  // White border around the board, squares. [1, 8]. The detector needs a quiet zone.
+  // White border around the board, squares. The detector needs a quiet zone.
   int margin_squares = 1;
-  // Grey levels of the squares and of the ground beyond the board. [0, 255].
+  // Grey levels of the squares and of the ground beyond the board.
   int black_grey = 25;
   int white_grey = 230;
   int fill_grey = 120;
-  // Closest the board's outline comes to the image border, px. [1, 50].
+  // Closest the board's outline comes to the image border, px.
   double margin_px = 3.0;
-  // Sensor noise, 1-sigma grey levels. [0, 64]. The camera's own noise_sigma is ignored.
+  // Sensor noise, 1-sigma grey levels. The camera's own noise_sigma is ignored.
   double noise_sigma = 0.0;
   std::uint64_t seed = 1;  // the noise stream's seed
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("cols", cols, "", Range::Between(2, 40));
+    a->Visit("rows", rows, "", Range::Between(2, 40));
+    a->Check(cols != rows, "cols", "must differ from rows (the board's orientation must be unique)");
+    a->Visit("square_m", square_m, "m", Range::Above(0, 100));
+    a->Visit("texels_per_square", texels_per_square, "", Range::Between(16, 512));
+    a->Visit("margin_squares", margin_squares, "squares", Range::Between(1, 8));
+    a->Visit("black_grey", black_grey, "grey level", Range::Between(0, 255));
+    a->Visit("white_grey", white_grey, "grey level", Range::Between(0, 255));
+    a->Visit("fill_grey", fill_grey, "grey level", Range::Between(0, 255));
+    a->Visit("margin_px", margin_px, "px", Range::Between(1, 50));
+    a->Visit("noise_sigma", noise_sigma, "grey levels", Range::Between(0, 64));
+    a->Visit("seed", seed);
+  }
 };
 
 // One planned view: where the board's outline sits and how it is turned.

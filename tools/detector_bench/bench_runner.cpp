@@ -20,9 +20,7 @@ double ThreadCpuMs() {
 
 std::vector<DetectorResults> RunBench(const PairSet& set, const std::vector<std::string>& detector_names,
                                       const BenchParams& params, std::ostream* progress) {
-  if (params.time_repeats < 1 || params.time_repeats > 20) {
-    throw std::invalid_argument("BenchParams.time_repeats must be in [1, 20]");
-  }
+  ValidateParams("bench", params);
   std::vector<BenchDetector> detectors;
   std::vector<DetectorResults> results;
   for (const std::string& name : detector_names) {

@@ -25,8 +25,16 @@ struct BenchParams {
   RepeatabilityParams repeatability;
   HomographyParams homography;
   // Timed detect() calls per image and detector; the median of a detector's calls over
-  // a group of images is its time. [1, 20].
+  // a group of images is its time.
   int time_repeats = 1;
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Section("tracking", tracking);
+    a->Section("repeatability", repeatability);
+    a->Section("homography", homography);
+    a->Visit("time_repeats", time_repeats, "", Range::Between(1, 20));
+  }
 };
 
 struct ImageDetection {

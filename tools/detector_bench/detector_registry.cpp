@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "rig/base/bad_input.h"
 #include "nav/vision/star_detector.h"
 #if BOOMERANG_HAVE_XFEATURES2D
 #include <opencv2/xfeatures2d.hpp>
@@ -119,11 +120,11 @@ std::vector<std::string> ParseDetectorList(const std::string& list) {
     if (item.empty()) continue;
     const auto& names = DetectorNames();
     if (std::find(names.begin(), names.end(), item) == names.end()) {
-      throw std::invalid_argument("--detectors: unknown detector '" + item + "'; valid: " + NameList());
+      throw BadInput("--detectors: unknown detector '" + item + "'; valid: " + NameList());
     }
     if (std::find(out.begin(), out.end(), item) == out.end()) out.push_back(item);
   }
-  if (out.empty()) throw std::invalid_argument("--detectors: no detector named in '" + list + "'");
+  if (out.empty()) throw BadInput("--detectors: no detector named in '" + list + "'");
   return out;
 }
 

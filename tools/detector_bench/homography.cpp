@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "rig/base/bad_input.h"
+
 namespace boomerang::tools::detector_bench {
 
 Eigen::Matrix3d GroundToPixel(const Eigen::Matrix3d& K, const Eigen::Isometry3d& X_WC) {
@@ -85,13 +87,13 @@ bool Finite(const cv::Matx33d& H) {
 }  // namespace
 
 cv::Matx33d ReadHomography(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw std::runtime_error(path + ": cannot open file");
+  if (!std::filesystem::exists(path)) throw BadInput(path + ": cannot open file");
   const std::string ext = std::filesystem::path(path).extension().string();
   cv::Matx33d H;
   if (ext == ".xml" || ext == ".yml" || ext == ".yaml" || ext == ".json") {
     try {
       cv::FileStorage fs(path, cv::FileStorage::READ);
-      if (!fs.isOpened()) throw std::runtime_error(path + ": not an OpenCV FileStorage file");
+      if (!fs.isOpened()) throw BadInput(path + ": not an OpenCV FileStorage file");
       cv::Mat m;
       fs["H"] >> m;
       bool found = FromMat(m, H);
@@ -100,9 +102,9 @@ cv::Matx33d ReadHomography(const std::string& path) {
         (*it) >> m;
         found = FromMat(m, H);
       }
-      if (!found) throw std::runtime_error(path + ": no 3x3 matrix (node 'H', or any 3x3 matrix node)");
+      if (!found) throw BadInput(path + ": no 3x3 matrix (node 'H', or any 3x3 matrix node)");
     } catch (const cv::Exception& e) {
-      throw std::runtime_error(path + ": cannot read as OpenCV FileStorage: " + e.err);
+      throw BadInput(path + ": cannot read as OpenCV FileStorage: " + e.err);
     }
   } else {
     std::ifstream in(path);
@@ -117,16 +119,16 @@ cv::Matx33d ReadHomography(const std::string& path) {
         used = 0;
       }
       if (used == 0 || used != token.size()) {
-        throw std::runtime_error(path + ": '" + token + "' is not a number (expected 3 rows of 3 numbers)");
+        throw BadInput(path + ": '" + token + "' is not a number (expected 3 rows of 3 numbers)");
       }
       v.push_back(x);
     }
     if (v.size() != 9) {
-      throw std::runtime_error(path + ": expected 9 numbers (3 rows of 3), got " + std::to_string(v.size()));
+      throw BadInput(path + ": expected 9 numbers (3 rows of 3), got " + std::to_string(v.size()));
     }
     for (int i = 0; i < 9; ++i) H.val[i] = v[static_cast<std::size_t>(i)];
   }
-  if (!Finite(H)) throw std::runtime_error(path + ": the homography is singular or not finite");
+  if (!Finite(H)) throw BadInput(path + ": the homography is singular or not finite");
   return std::abs(H(2, 2)) > 1e-12 ? H * (1.0 / H(2, 2)) : H;
 }
 

@@ -31,8 +31,8 @@ cv::Matx33d ToCv(const Eigen::Matrix3d& H);
 
 // Reads a 3x3 homography: an OpenCV FileStorage file (.xml, .yml, .yaml, .json; the
 // first 3x3 matrix node, or the node named H) or the plain text of the Oxford
-// (Mikolajczyk) dataset, three rows of three numbers. Throws std::runtime_error naming
-// the file for anything else.
+// (Mikolajczyk) dataset, three rows of three numbers. Throws BadInput naming the file
+// for anything else.
 cv::Matx33d ReadHomography(const std::string& path);
 
 }  // namespace boomerang::tools::detector_bench

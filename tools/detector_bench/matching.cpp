@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "tools/detector_bench/homography.h"
+#include "nav/mapping/hamming.h"
 
 namespace boomerang::tools::detector_bench {
 
@@ -31,37 +32,29 @@ std::vector<cv::DMatch> Mutual(int na, int nb, Dist dist) {
   return out;
 }
 
-// One row of a against every row of b: the row's best, and the columns' bests so far.
-// Written once, compiled twice: with the POPCNT instruction where the CPU has it (the
-// baseline x86-64 target would call a library routine per word), and without.
-#define BOOMERANG_HAMMING_ROWS(NAME, ATTR)                                                                  \
-  ATTR void NAME(const std::uint64_t* pa, const std::uint64_t* pb, int na, int nb, int words,              \
-                 std::vector<int>& rb, std::vector<int>& ra, std::vector<int>& cb, std::vector<int>& ca) { \
-    for (int i = 0; i < na; ++i) {                                                                         \
-      const std::uint64_t* x = pa + static_cast<std::size_t>(i) * words;                                   \
-      int best = std::numeric_limits<int>::max(), arg = -1;                                                \
-      for (int j = 0; j < nb; ++j) {                                                                       \
-        const std::uint64_t* y = pb + static_cast<std::size_t>(j) * words;                                 \
-        int d = 0;                                                                                         \
-        for (int k = 0; k < words; ++k) d += __builtin_popcountll(x[k] ^ y[k]);                            \
-        if (d < best) {                                                                                    \
-          best = d;                                                                                        \
-          arg = j;                                                                                         \
-        }                                                                                                  \
-        if (d < cb[static_cast<std::size_t>(j)]) {                                                         \
-          cb[static_cast<std::size_t>(j)] = d;                                                             \
-          ca[static_cast<std::size_t>(j)] = i;                                                             \
-        }                                                                                                  \
-      }                                                                                                    \
-      rb[static_cast<std::size_t>(i)] = best;                                                              \
-      ra[static_cast<std::size_t>(i)] = arg;                                                               \
-    }                                                                                                      \
+// Every row of a against every row of b: each row's best, and the columns' bests so far.
+// Compiled with and without POPCNT (the loader picks: nav/mapping/hamming.h).
+BOOMERANG_POPCNT_CLONES void HammingRows(const std::uint64_t* pa, const std::uint64_t* pb, int na, int nb, int words,
+                                         std::vector<int>& rb, std::vector<int>& ra, std::vector<int>& cb,
+                                         std::vector<int>& ca) {
+  for (int i = 0; i < na; ++i) {
+    const std::uint64_t* x = pa + static_cast<std::size_t>(i) * words;
+    int best = std::numeric_limits<int>::max(), arg = -1;
+    for (int j = 0; j < nb; ++j) {
+      const int d = nav::HammingDistance(x, pb + static_cast<std::size_t>(j) * words, words);
+      if (d < best) {
+        best = d;
+        arg = j;
+      }
+      if (d < cb[static_cast<std::size_t>(j)]) {
+        cb[static_cast<std::size_t>(j)] = d;
+        ca[static_cast<std::size_t>(j)] = i;
+      }
+    }
+    rb[static_cast<std::size_t>(i)] = best;
+    ra[static_cast<std::size_t>(i)] = arg;
   }
-BOOMERANG_HAMMING_ROWS(HammingRowsPlain, )
-#if defined(__x86_64__) || defined(__i386__)
-BOOMERANG_HAMMING_ROWS(HammingRowsPopcnt, __attribute__((target("popcnt"))))
-#endif
-#undef BOOMERANG_HAMMING_ROWS
+}
 
 std::vector<cv::DMatch> MutualHamming(const cv::Mat& a, const cv::Mat& b) {
   const int words = (a.cols + 7) / 8;
@@ -74,13 +67,9 @@ std::vector<cv::DMatch> MutualHamming(const cv::Mat& a, const cv::Mat& b) {
     return w;
   };
   const std::vector<std::uint64_t> pa = pack(a), pb = pack(b);
-  auto rows = &HammingRowsPlain;
-#if defined(__x86_64__) || defined(__i386__)
-  if (__builtin_cpu_supports("popcnt")) rows = &HammingRowsPopcnt;
-#endif
   return Mutual<int>(a.rows, b.rows, [&](std::vector<int>& rb, std::vector<int>& ra, std::vector<int>& cb,
                                           std::vector<int>& ca) {
-    rows(pa.data(), pb.data(), a.rows, b.rows, words, rb, ra, cb, ca);
+    HammingRows(pa.data(), pb.data(), a.rows, b.rows, words, rb, ra, cb, ca);
   });
 }
 
@@ -183,10 +172,7 @@ MatchingScoreResult MatchingScore(const CommonPart& part, const std::vector<cv::
 HomographyResult EstimateHomography(const std::vector<cv::KeyPoint>& a, const std::vector<cv::KeyPoint>& b,
                                     const std::vector<cv::DMatch>& matches, const cv::Matx33d& H_true, cv::Size size_a,
                                     const HomographyParams& params) {
-  if (!(params.ransac_threshold_px > 0.0 && params.ransac_threshold_px <= 50.0) || params.ransac_iterations < 1 ||
-      params.ransac_iterations > 100000) {
-    throw std::invalid_argument("HomographyParams: threshold in (0, 50] px, iterations in [1, 100000]");
-  }
+  ValidateParams("homography", params);
   HomographyResult result;
   result.matches = static_cast<int>(matches.size());
   result.corner_error_px = std::numeric_limits<double>::infinity();

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "tools/detector_bench/overlap.h"
+#include "rig/base/params.h"
 
 namespace boomerang::tools::detector_bench {
 
@@ -41,12 +42,19 @@ MatchingScoreResult MatchingScore(const CommonPart& part, const std::vector<cv::
                                   const RepeatabilityParams& params = {});
 
 struct HomographyParams {
-  // RANSAC reprojection threshold, px. (0, 50].
+  // RANSAC reprojection threshold, px.
   double ransac_threshold_px = 3.0;
-  // RANSAC iterations at most. [1, 100000].
+  // RANSAC iterations at most.
   int ransac_iterations = 2000;
   // Seed of cv::theRNG() before each findHomography (determinism).
   std::uint64_t ransac_seed = 0x5eed;
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("ransac_threshold_px", ransac_threshold_px, "px", Range::Above(0, 50));
+    a->Visit("ransac_iterations", ransac_iterations, "", Range::Between(1, 100000));
+    a->Visit("ransac_seed", ransac_seed);
+  }
 };
 
 struct HomographyResult {

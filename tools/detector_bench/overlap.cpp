@@ -144,9 +144,7 @@ double RepeatabilityResult::RepeatabilityPercent() const {
 }
 
 RepeatabilityResult Repeatability(const CommonPart& part, const RepeatabilityParams& params) {
-  if (!(params.max_overlap_error > 0.0 && params.max_overlap_error < 1.0) || !(params.normalised_radius_px > 0.0)) {
-    throw std::invalid_argument("RepeatabilityParams: max_overlap_error in (0, 1), normalised_radius_px > 0");
-  }
+  ValidateParams("repeatability", params);
   RepeatabilityResult result;
   result.common_a = part.common_a;
   result.common_b = part.common_b;

@@ -17,6 +17,8 @@
 #include <opencv2/features2d.hpp>
 #include <vector>
 
+#include "rig/base/params.h"
+
 namespace boomerang::tools::detector_bench {
 
 // The region (x - centre)^T M (x - centre) <= 1, M symmetric positive definite.
@@ -44,10 +46,16 @@ double OverlapError(const Ellipse& a, const Ellipse& b);
 bool MapRegion(const cv::KeyPoint& k, const cv::Matx33d& H, Ellipse& out);
 
 struct RepeatabilityParams {
-  // Largest overlap error of a correspondence. (0, 1). 0.4 as in the Oxford protocol.
+  // Largest overlap error of a correspondence. 0.4 as in the Oxford protocol.
   double max_overlap_error = 0.4;
-  // Radius the regions are normalised to before the overlap, px. > 0. 30 as in the protocol.
+  // Radius the regions are normalised to before the overlap, px. 30 as in the protocol.
   double normalised_radius_px = 30.0;
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("max_overlap_error", max_overlap_error, "", Range{0.0, 1.0, true, true});
+    a->Visit("normalised_radius_px", normalised_radius_px, "px", Range::Positive());
+  }
 };
 
 struct Correspondence {

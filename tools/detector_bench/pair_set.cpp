@@ -25,44 +25,6 @@ bool Wanted(const PairSetParams& p, const std::string& family) {
   return p.families.empty() || std::find(p.families.begin(), p.families.end(), family) != p.families.end();
 }
 
-void CheckRange(const std::vector<double>& values, double lo, double hi, bool lo_open, const char* name) {
-  for (const double v : values) {
-    if (!std::isfinite(v) || v > hi || v < lo || (lo_open && v == lo)) {
-      throw std::invalid_argument(std::string("PairSetParams.") + name + ": value " + std::to_string(v) +
-                                  " out of range");
-    }
-  }
-}
-
-void Validate(const PairSetParams& p) {
-  if (!(p.altitude_m > 0.0 && p.altitude_m <= 5000.0)) {
-    throw std::invalid_argument("PairSetParams.altitude_m must be in (0, 5000]");
-  }
-  for (const std::string& f : p.families) {
-    const auto& names = FamilyNames();
-    if (std::find(names.begin(), names.end(), f) == names.end()) {
-      std::string list;
-      for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
-      throw std::invalid_argument("unknown family '" + f + "'; valid: " + list);
-    }
-  }
-  CheckRange(p.rotations_deg, -360.0, 360.0, false, "rotations_deg");
-  CheckRange(p.altitude_factors, 0.0, 10.0, true, "altitude_factors");
-  CheckRange(p.overlaps_pct, 0.0, 100.0, true, "overlaps_pct");
-  CheckRange(p.tilts_deg, 0.0, 40.0, false, "tilts_deg");
-  CheckRange(p.gaussian_sigmas_px, 0.0, 20.0, true, "gaussian_sigmas_px");
-  CheckRange(p.motion_blur_px, 0.0, 100.0, true, "motion_blur_px");
-  CheckRange(p.noise_sigmas, 0.0, 64.0, true, "noise_sigmas");
-  for (const auto& [gain, offset] : p.gain_offsets) {
-    if (!(gain > 0.0 && gain <= 16.0) || !(std::abs(offset) <= 255.0)) {
-      throw std::invalid_argument("PairSetParams.gain_offsets: gain must be in (0, 16], offset in [-255, 255]");
-    }
-  }
-  if (p.motion_blur_samples < 3 || p.motion_blur_samples > 64 || p.motion_blur_samples % 2 == 0) {
-    throw std::invalid_argument("PairSetParams.motion_blur_samples must be odd, in [3, 63]");
-  }
-}
-
 class PairRenderer {
  public:
   PairRenderer(render::Renderer& renderer, const std::string& world, const PairSetParams& p, Rng& rng, PairSet& out)
@@ -187,11 +149,7 @@ class PairRenderer {
 
 }  // namespace
 
-const std::vector<std::string>& FamilyNames() {
-  static const std::vector<std::string> names = {"rotation", "scale", "translation", "tilt",
-                                                 "blur",     "brightness", "noise"};
-  return names;
-}
+const std::vector<std::string>& FamilyNames() { return kFamilyNames; }
 
 render::CameraParams BenchCameraParams(int width, int height) {
   render::CameraParams p;  // the IMX219 optics
@@ -204,7 +162,7 @@ render::CameraParams BenchCameraParams(int width, int height) {
 
 void RenderPairs(render::Renderer& renderer, const std::string& world_name, const PairSetParams& params, Rng& rng,
                  PairSet& out) {
-  Validate(params);
+  ValidateParams("pairs", params);
   PairRenderer(renderer, world_name, params, rng, out).Run();
 }
 

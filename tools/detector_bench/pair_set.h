@@ -23,6 +23,7 @@
 
 #include "render/renderer.h"
 #include "rig/base/rng.h"
+#include "rig/base/params.h"
 
 namespace boomerang::tools::detector_bench {
 
@@ -46,38 +47,61 @@ struct PairSet {
   std::vector<ImagePair> pairs;
 };
 
+// rotation, scale, translation, tilt, blur, brightness, noise.
+inline const std::vector<std::string> kFamilyNames = {"rotation", "scale", "translation", "tilt",
+                                                      "blur",     "brightness", "noise"};
+
 struct PairSetParams {
   // Reference view: over (centre_x_m, centre_y_m) of the world frame (ENU, m), at
-  // altitude_m above the ground, north-up. Altitude (0, 5000].
+  // altitude_m above the ground, north-up.
   double centre_x_m = 0.0;
   double centre_y_m = 0.0;
   double altitude_m = 300.0;
-  // Families to render: any of FamilyNames(); empty = all.
+  // Families to render: any of kFamilyNames; empty = all.
   std::vector<std::string> families;
   // Levels per family (units in the names).
   std::vector<double> rotations_deg = {0, 15, 30, 45, 60, 75, 90, 105, 120, 135, 150, 165, 180};
-  std::vector<double> altitude_factors = {0.5, 0.71, 1.41, 2.0};  // (0, 10]
-  std::vector<double> overlaps_pct = {90, 70, 50, 30};            // (0, 100]
-  std::vector<double> tilts_deg = {10, 20, 30};                   // [0, 40]
-  std::vector<double> gaussian_sigmas_px = {1, 2};                // (0, 20]
-  std::vector<double> motion_blur_px = {10};  // smear length in the image, (0, 100]
+  std::vector<double> altitude_factors = {0.5, 0.71, 1.41, 2.0};
+  std::vector<double> overlaps_pct = {90, 70, 50, 30};
+  std::vector<double> tilts_deg = {10, 20, 30};
+  std::vector<double> gaussian_sigmas_px = {1, 2};
+  std::vector<double> motion_blur_px = {10};  // smear length in the image
   // (gain, offset): grey' = gain * grey + offset, saturated to 0-255.
   std::vector<std::pair<double, double>> gain_offsets = {{1.0, 40.0}, {0.5, 64.0}, {1.5, -64.0}};
-  std::vector<double> noise_sigmas = {2, 5, 10};  // grey levels, (0, 64]
-  // Sub-frames of a motion-blurred frame. [3, 64], odd (the middle one is the pose).
+  std::vector<double> noise_sigmas = {2, 5, 10};  // grey levels
+  // Sub-frames of a motion-blurred frame, odd (the middle one is the pose).
   int motion_blur_samples = 9;
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("centre_x_m", centre_x_m, "m", Range::Any());
+    a->Visit("centre_y_m", centre_y_m, "m", Range::Any());
+    a->Visit("altitude_m", altitude_m, "m", Range::Above(0, 5000));
+    a->Choices("families", families, kFamilyNames);
+    a->Visit("rotations_deg", rotations_deg, "deg", Range::Between(-360, 360));
+    a->Visit("altitude_factors", altitude_factors, "", Range::Above(0, 10));
+    a->Visit("overlaps_pct", overlaps_pct, "%", Range::Above(0, 100));
+    a->Visit("tilts_deg", tilts_deg, "deg", Range::Between(0, 40));
+    a->Visit("gaussian_sigmas_px", gaussian_sigmas_px, "px", Range::Above(0, 20));
+    a->Visit("motion_blur_px", motion_blur_px, "px", Range::Above(0, 100));
+    bool gains_ok = true;
+    for (const auto& [gain, offset] : gain_offsets) gains_ok = gains_ok && gain > 0.0 && gain <= 16.0 && std::abs(offset) <= 255.0;
+    a->Check(gains_ok, "gain_offsets", "gain must be in (0, 16], offset in [-255, 255]");
+    a->Visit("noise_sigmas", noise_sigmas, "grey levels", Range::Above(0, 64));
+    a->Visit("motion_blur_samples", motion_blur_samples, "", Range::Between(3, 63));
+    a->Check(motion_blur_samples % 2 == 1, "motion_blur_samples", "must be odd");
+  }
 };
 
-// rotation, scale, translation, tilt, blur, brightness, noise.
-const std::vector<std::string>& FamilyNames();
+const std::vector<std::string>& FamilyNames();  // kFamilyNames
 
 // The camera the pairs are rendered with: the IMX219 at 512 x 512 (the paper's size; as
 // data/cameras/imx219_512x512.yaml), one grey channel, no distortion applied.
 render::CameraParams BenchCameraParams(int width = 512, int height = 512);
 
 // Renders every pair of `params` over the renderer's world and appends images and pairs
-// to `out`, tagged with `world_name`. Noise seeds come from `rng`. Throws
-// std::invalid_argument for params out of range or an unknown family.
+// to `out`, tagged with `world_name`. Noise seeds come from `rng`. Throws ParamError
+// for params out of range or an unknown family.
 void RenderPairs(render::Renderer& renderer, const std::string& world_name, const PairSetParams& params, Rng& rng,
                  PairSet& out);
 

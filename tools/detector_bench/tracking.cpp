@@ -25,9 +25,7 @@ bool RegionInside(const cv::Matx33d& H, const cv::Point2d& p, double radius_px, 
 
 TrackingResult TrackFeatures(const std::vector<cv::KeyPoint>& a, const std::vector<cv::KeyPoint>& b,
                              const cv::Matx33d& H_ab, cv::Size size_b, const TrackingParams& params) {
-  if (!(params.epsilon_px > 0.0 && params.epsilon_px <= 50.0)) {
-    throw std::invalid_argument("TrackingParams.epsilon_px must be in (0, 50]");
-  }
+  ValidateParams("tracking", params);
   TrackingResult result;
   const double density = static_cast<double>(b.size()) / std::max(1, size_b.area());
   const double disc = 3.14159265358979323846 * params.epsilon_px * params.epsilon_px;

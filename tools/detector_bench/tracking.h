@@ -17,12 +17,19 @@
 #include <utility>
 #include <vector>
 
+#include "rig/base/params.h"
+
 namespace boomerang::tools::detector_bench {
 
 struct TrackingParams {
   // Largest distance between a keypoint of the second image and the predicted position
-  // for the feature to count as found, px. (0, 50]. 3 px, as SuperPoint's repeatability.
+  // for the feature to count as found, px. 3 px, as SuperPoint's repeatability.
   double epsilon_px = 3.0;
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("epsilon_px", epsilon_px, "px", Range::Above(0, 50));
+  }
 };
 
 struct TrackingResult {

@@ -49,7 +49,7 @@ ResultsRead ReadResults(const std::string& path, bool repair) {
       }
     }
     if (!ok) {
-      if (next < text.size()) throw rig::ConfigError(path, line_no, "trial", "not a results line (a JSON object with \"trial\")");
+      if (next < text.size()) throw ResultsFileError(path, line_no, "not a results line (a JSON object with \"trial\")");
       read.dropped_partial_tail = true;
       break;
     }

@@ -9,7 +9,17 @@
 #include <string>
 #include <vector>
 
+#include "rig/base/bad_input.h"
+
 namespace boomerang::tools::trials {
+
+// A results.jsonl line that is not a result (a JSON object with "trial"): names the file
+// and the line. Bad input: the folder given holds something else.
+class ResultsFileError : public BadInput {
+ public:
+  ResultsFileError(const std::string& path, int line, const std::string& what)
+      : BadInput(path + ":" + std::to_string(line) + ": " + what) {}
+};
 
 class ResultsWriter {
  public:
@@ -34,7 +44,7 @@ struct ResultsRead {
 };
 
 // Reads a results file (a missing file is empty). An unreadable line before the last is a
-// ConfigError naming the file and the line; an unreadable last line is dropped, and with
+// ResultsFileError naming the file and the line; an unreadable last line is dropped, and with
 // `repair` cut off the file so that appending can go on.
 ResultsRead ReadResults(const std::string& path, bool repair);
 

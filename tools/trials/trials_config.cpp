@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "rig/config/config_node.h"
+#include "rig/config/scenario_keys.h"
 
 namespace boomerang::tools::trials {
 
@@ -18,21 +19,33 @@ const std::vector<std::string>& TrialVariableNames() {
 
 namespace {
 
+// The scenario key a variable sets as it is; its values are that key's, from the key's
+// parameter list. The other variables shape several keys, and their ranges are their own.
+const char* KeyOf(const std::string& name) {
+  if (name == "wind_speed_mps") return "environment.wind.speed_mps";
+  if (name == "gust_w20_mps") return "environment.turbulence.w20_mps";
+  if (name == "sensor_noise_scale") return "sensors.noise_scale";
+  if (name == "sensor_bias_scale") return "sensors.bias_scale";
+  if (name == "camera_cx_error_px" || name == "camera_cy_error_px") return "camera.calibration_error.principal_point_px";
+  if (name == "brightness") return "camera.exposure_gain";
+  if (name == "contrast") return "camera.contrast";
+  return nullptr;
+}
+
 // Values each variable may take: what the scenario keys it sets accept.
-rig::Range RangeOf(const std::string& name) {
-  if (name == "wind_speed_mps") return rig::Range::Between(0, 60);
+Range RangeOf(const std::string& name) {
+  if (const char* key = KeyOf(name)) return *rig::ScenarioKeyRange(key);
   if (name == "wind_direction_deg" || name == "jammer_bearing_deg" || name == "route_rotation_deg") {
-    return rig::Range::Between(-360, 360);
+    return Range::Between(-360, 360);
   }
-  if (name == "gust_w20_mps") return rig::Range::Between(0, 40);
-  if (name == "jammer_distance_m") return rig::Range::Between(1, 1e5);
-  if (name == "cruise_altitude_m") return rig::Range::Between(5, 2000);
-  if (name == "sensor_noise_scale" || name == "sensor_bias_scale") return rig::Range::Between(0, 100);
-  if (name == "camera_focal_error") return rig::Range::Between(-0.5, 1.0);
-  if (name == "camera_cx_error_px" || name == "camera_cy_error_px") return rig::Range::Between(-1000, 1000);
-  if (name == "brightness") return rig::Range::Between(1e-3, 16);
-  if (name == "contrast") return rig::Range::Between(1e-3, 4);
-  if (name == "world_seed") return rig::Range::Between(0, 9.0e15);  // whole numbers a double holds exactly
+  if (name == "jammer_distance_m") return Range::Between(1, 1e5);
+  if (name == "cruise_altitude_m") return Range::Between(5, 2000);
+  // focal_scale = 1 + error, in the key's [0.5, 2].
+  if (name == "camera_focal_error") {
+    const Range r = *rig::ScenarioKeyRange("camera.calibration_error.focal_scale");
+    return Range::Between(r.min - 1.0, r.max - 1.0);
+  }
+  if (name == "world_seed") return Range::Between(0, 9.0e15);  // whole numbers a double holds exactly
   return {};
 }
 
@@ -80,10 +93,10 @@ TrialsParams LoadTrialsParams(const std::string& scenario_path, const std::vecto
   for (const auto& o : overrides) root.ApplyOverride(o);
   TrialsParams p;
   rig::ConfigNode t = root.Child("trials");
-  t.Get("success_radius_m", p.success_radius_m, rig::Range::Positive());
-  t.Get("fly_away_m", p.fly_away_m, rig::Range::Positive());
-  t.Get("route_beyond_jammer_m", p.route_beyond_jammer_m, rig::Range::NonNegative());
-  t.Get("wall_timeout_s", p.wall_timeout_s, rig::Range::NonNegative());
+  t.Get("success_radius_m", p.success_radius_m, Range::Positive());
+  t.Get("fly_away_m", p.fly_away_m, Range::Positive());
+  t.Get("route_beyond_jammer_m", p.route_beyond_jammer_m, Range::NonNegative());
+  t.Get("wall_timeout_s", p.wall_timeout_s, Range::NonNegative());
   t.Get("report_parameter", p.report_parameter);
   rig::ConfigNode vary = t.Child("vary");
   const std::vector<std::string>& names = TrialVariableNames();

@@ -170,13 +170,13 @@ TEST_CASE("Saturation keeps roll/pitch first, then yaw, then collective", "[mixe
 TEST_CASE("Mixer rejects bad parameters", "[mixer]") {
   MixerParams p;
   p.spin[0] = 0;
-  REQUIRE_THROWS_AS(Mixer(p), std::invalid_argument);
+  REQUIRE_THROWS_AS(Mixer(p), boomerang::ParamError);
   MixerParams q;
   q.max_rpm = 0.0;
-  REQUIRE_THROWS_AS(Mixer(q), std::invalid_argument);
+  REQUIRE_THROWS_AS(Mixer(q), boomerang::ParamError);
   MixerParams r;
   r.spin = {+1, -1, +1, -1};  // diagonal pairs spinning opposite ways: yaw not separable
-  REQUIRE_THROWS_AS(Mixer(r), std::invalid_argument);
+  REQUIRE_THROWS_AS(Mixer(r), boomerang::ParamError);
 }
 
 TEST_CASE("Fast path equals the full priority solve on unsaturated wrenches", "[mixer]") {

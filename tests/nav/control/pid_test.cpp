@@ -133,13 +133,13 @@ TEST_CASE("Invalid PID parameters are rejected", "[pid]") {
   PidParams p;
   p.output_min = 1.0;
   p.output_max = -1.0;
-  REQUIRE_THROWS_AS(Pid(p), std::invalid_argument);
+  REQUIRE_THROWS_AS(Pid(p), boomerang::ParamError);
   PidParams q;
   q.integral_limit = -1.0;
-  REQUIRE_THROWS_AS(Pid(q), std::invalid_argument);
+  REQUIRE_THROWS_AS(Pid(q), boomerang::ParamError);
   PidParams r;
   r.kp = std::nan("");
-  REQUIRE_THROWS_AS(Pid(r), std::invalid_argument);
+  REQUIRE_THROWS_AS(Pid(r), boomerang::ParamError);
 }
 
 TEST_CASE("HoldIntegral freezes the integral until released or reset", "[pid]") {

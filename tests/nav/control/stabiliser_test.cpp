@@ -252,11 +252,11 @@ TEST_CASE("Paper stabiliser on the same model: stable, about 1 s, height sags", 
 TEST_CASE("Stabiliser rejects bad parameters", "[stabiliser]") {
   StabiliserParams p;
   p.rate_hz = 0.0;
-  REQUIRE_THROWS_AS(Stabiliser(p), std::invalid_argument);
+  REQUIRE_THROWS_AS(Stabiliser(p), boomerang::ParamError);
   StabiliserParams q;
   q.hover_power = 1.5;
-  REQUIRE_THROWS_AS(Stabiliser(q), std::invalid_argument);
+  REQUIRE_THROWS_AS(Stabiliser(q), boomerang::ParamError);
   StabiliserParams r;
   r.roll_rate.integral_limit = -1.0;
-  REQUIRE_THROWS_AS(Stabiliser(r), std::invalid_argument);
+  REQUIRE_THROWS_AS(Stabiliser(r), boomerang::ParamError);
 }

@@ -32,18 +32,21 @@ TEST_CASE("ESKF rejects parameters out of range and names the field", "[eskf]") 
     spoil(p);
     try {
       Eskf f(p);
-    } catch (const std::invalid_argument& e) {
+    } catch (const boomerang::ParamError& e) {
       return std::string(e.what());
     }
     return std::string("no error");
   };
-  CHECK(message_for([](EskfParams& p) { p.accel_noise_density = 0.0; }) == "eskf.accel_noise_density is out of range");
-  CHECK(message_for([](EskfParams& p) { p.gyro_bias_random_walk = -1e-6; }) == "eskf.gyro_bias_random_walk is out of range");
-  CHECK(message_for([](EskfParams& p) { p.baro_sigma_m = std::nan(""); }) == "eskf.baro_sigma_m is out of range");
-  CHECK(message_for([](EskfParams& p) { p.history_period_s = 0.5; }) == "eskf.history_period_s is out of range");
+  CHECK(message_for([](EskfParams& p) { p.accel_noise_density = 0.0; }) == "eskf.accel_noise_density = 0: must be > 0");
+  CHECK(message_for([](EskfParams& p) { p.gyro_bias_random_walk = -1e-6; }) ==
+        "eskf.gyro_bias_random_walk = -1e-06: must be >= 0");
+  CHECK(message_for([](EskfParams& p) { p.baro_sigma_m = std::nan(""); }) == "eskf.baro_sigma_m = nan: must be > 0");
+  CHECK(message_for([](EskfParams& p) { p.history_period_s = 0.5; }) ==
+        "eskf.history_period_s = 0.5: must be in [0.0001, 0.1]");
   CHECK(message_for([](EskfParams& p) { p.gps_reset_after_rejections = -1; }) ==
-        "eskf.gps_reset_after_rejections is out of range");
-  CHECK(message_for([](EskfParams& p) { p.mag_inclination_rad = 2.0; }) == "eskf.mag_inclination_rad is out of range");
+        "eskf.gps_reset_after_rejections = -1: must be >= 0");
+  CHECK(message_for([](EskfParams& p) { p.mag_inclination_rad = 2.0; }) ==
+        "eskf.mag_inclination_rad = 2: must be in [-1.570796327, 1.570796327]");
   CHECK(message_for([](EskfParams& p) { p.gps_bias_sigma_m = 0.0; }) == "no error");  // 0 turns the state off
 }
 

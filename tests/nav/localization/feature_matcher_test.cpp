@@ -2,7 +2,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "nav/localization/hamming.h"
+#include "nav/mapping/hamming.h"
 #include "tests/nav/localization/synthetic_features.h"
 
 using namespace boomerang::nav;
@@ -52,9 +52,9 @@ TEST_CASE("The ratio test refuses a feature with two equally good candidates", "
 }
 
 TEST_CASE("Matcher params out of range are refused", "[nav][localization]") {
-  CHECK_THROWS_AS(CheckMatchParams(MatchParams{.gate_radius_m = 0.0}), std::invalid_argument);
-  CHECK_THROWS_AS(CheckMatchParams(MatchParams{.max_hamming = 300}), std::invalid_argument);
-  CHECK_THROWS_AS(CheckMatchParams(MatchParams{.ratio = 1.5}), std::invalid_argument);
+  CHECK_THROWS_AS(boomerang::ValidateParams("match", MatchParams{.gate_radius_m = 0.0}), boomerang::ParamError);
+  CHECK_THROWS_AS(boomerang::ValidateParams("match", MatchParams{.max_hamming = 300}), boomerang::ParamError);
+  CHECK_THROWS_AS(boomerang::ValidateParams("match", MatchParams{.ratio = 1.5}), boomerang::ParamError);
 }
 
 TEST_CASE("HammingDistance counts the differing bits of two descriptors", "[nav][localization]") {

@@ -31,5 +31,5 @@ TEST_CASE("Odometry without a keyframe measures nothing", "[nav][localization]")
   VisualOdometry vo;
   CHECK_FALSE(vo.Due(FromSeconds(100.0)));
   CHECK_FALSE(vo.Track(test::ScatteredFeatures(50, {0.0, 0.0}, 50.0, 22), {0.0, 0.0}, FromSeconds(1.0)).accepted);
-  CHECK_THROWS_AS(VisualOdometry(VisualOdometryParams{.keyframe_interval_s = 0.0}), std::invalid_argument);
+  CHECK_THROWS_AS(VisualOdometry(VisualOdometryParams{.keyframe_interval_s = 0.0}), boomerang::ParamError);
 }

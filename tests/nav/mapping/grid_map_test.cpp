@@ -62,7 +62,7 @@ TEST_CASE("GridMap puts points in 10 m cells by floor", "[nav][mapping]") {
   p.cell_size_m = 2.5;
   CHECK(GridMap(p).KeyOf({5.1, -2.4}) == GridMap::CellKey{2, -1});
   p.cell_size_m = 0.0;
-  CHECK_THROWS_AS(GridMap(p), std::invalid_argument);
+  CHECK_THROWS_AS(GridMap(p), boomerang::ParamError);
 }
 
 TEST_CASE("GridMap merges a nearby point with a similar descriptor", "[nav][mapping]") {

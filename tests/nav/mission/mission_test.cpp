@@ -154,7 +154,7 @@ TEST_CASE("On ground contact the thrust cap falls to zero, so a slow height loop
   nav::MissionParams p;
   p.takeoff_height_m = 10;
   p.home_hold_s = 0;
-  p.touchdown_thrust_ramp_s = 1.0;
+  p.land.touchdown_thrust_ramp_s = 1.0;
   nav::Mission m(p);
   m.Start(0);
   FakeVehicle v;
@@ -200,7 +200,7 @@ TEST_CASE("On ground contact the thrust cap falls to zero, so a slow height loop
   }
   REQUIRE(air.output().max_thrust_ratio <= 1.0);
   CHECK_FALSE(air.output().maybe_landed);  // the thrust is not low: nothing says ground yet
-  w.est.v_WB.z() = -2.0 * p.touchdown_speed_mps;  // falling
+  w.est.v_WB.z() = -2.0 * p.land.touchdown_speed_mps;  // falling
   air.Update(w.est, {true, true, false, false}, t + kDtNs, kDt);
   CHECK(air.output().max_thrust_ratio == kNoCap);
   CHECK(air.state() == NavState::kDescend);

@@ -100,7 +100,7 @@ TEST_CASE("Calibration rejects what it cannot use", "[nav][vision][calibration]"
   CHECK_THROWS_AS(Calibrate(views, CvImageSize(cam)), CalibrationError);
   CalibrationParams bad;
   bad.max_iterations = 0;
-  CHECK_THROWS_AS(Calibrate(ProjectedViews(cam, 0.0), CvImageSize(cam), bad), std::invalid_argument);
+  CHECK_THROWS_AS(Calibrate(ProjectedViews(cam, 0.0), CvImageSize(cam), bad), boomerang::ParamError);
 }
 
 }  // namespace boomerang::nav

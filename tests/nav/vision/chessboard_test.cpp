@@ -45,10 +45,10 @@ TEST_CASE("Object points: cols x rows, row-major, square apart", "[nav][vision][
 TEST_CASE("Bad chessboard params throw", "[nav][vision][chessboard]") {
   ChessboardParams p;
   p.cols = 1;
-  CHECK_THROWS_AS(ValidateChessboardParams(p), std::invalid_argument);
+  CHECK_THROWS_AS(boomerang::ValidateParams("chessboard", p), boomerang::ParamError);
   p = {};
   p.square_m = 0.0;
-  CHECK_THROWS_AS(ChessboardObjectPoints(p), std::invalid_argument);
+  CHECK_THROWS_AS(ChessboardObjectPoints(p), boomerang::ParamError);
   CHECK_THROWS_AS(FindChessboard(cv::Mat(), ChessboardParams{}), std::invalid_argument);
 }
 

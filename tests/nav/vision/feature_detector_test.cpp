@@ -148,11 +148,11 @@ TEST_CASE("FeatureDetector rejects an unknown detector, naming the valid ones", 
   FeatureDetectorParams p;
   p.name = "SURF";
   using Catch::Matchers::Contains;
-  CHECK_THROWS_AS(FeatureDetector(p), std::invalid_argument);
+  CHECK_THROWS_AS(FeatureDetector(p), boomerang::ParamError);
   CHECK_THROWS_WITH(FeatureDetector(p), Contains("SURF") && Contains("ORB") && Contains("KAZE") && Contains("AGAST"));
   p = {};
   p.max_features = 0;
-  CHECK_THROWS_AS(FeatureDetector(p), std::invalid_argument);
+  CHECK_THROWS_AS(FeatureDetector(p), boomerang::ParamError);
   FeatureDetector ok;
   CHECK_THROWS_AS(ok.Detect(cv::Mat(10, 10, CV_32FC1)), std::invalid_argument);
 }

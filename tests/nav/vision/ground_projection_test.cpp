@@ -159,7 +159,7 @@ TEST_CASE("Rays at or above the horizon give no ground point", "[nav][vision][gr
   CHECK_FALSE(strict.Project(centre, Attitude(0, 75.0 * M_PI / 180.0, 0), p, 50.0));
   CHECK(strict.Project(centre, Attitude(0, 65.0 * M_PI / 180.0, 0), p, 50.0));
   params.min_depression_rad = 2.0;
-  CHECK_THROWS_AS(GroundProjector(k, params), std::invalid_argument);
+  CHECK_THROWS_AS(GroundProjector(k, params), boomerang::ParamError);
 }
 
 }  // namespace boomerang::nav

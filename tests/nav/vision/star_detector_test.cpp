@@ -171,7 +171,7 @@ TEST_CASE("STAR is a detect-only cv::Feature2D and FeatureDetector selects it by
   for (const cv::KeyPoint& kp : kps) CHECK(kp.pt.x < 128.0f);
   StarDetectorParams too_big;
   too_big.max_size = 50;
-  CHECK_THROWS_AS(StarDetector(too_big), std::invalid_argument);
+  CHECK_THROWS_AS(StarDetector(too_big), boomerang::ParamError);
 
   for (const char* name : {"STAR", "HARRIS"}) {
     FeatureDetectorParams p;

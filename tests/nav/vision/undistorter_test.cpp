@@ -79,7 +79,7 @@ TEST_CASE("Undistorter: alpha and bad input", "[nav][vision][undistorter]") {
   // Barrel: keeping every source pixel needs a shorter focal length.
   CHECK(Undistorter(cam, p).new_camera_matrix()(0, 0) < cam.fx());
   p.alpha = 2.0;
-  CHECK_THROWS_AS(Undistorter(cam, p), std::invalid_argument);
+  CHECK_THROWS_AS(Undistorter(cam, p), boomerang::ParamError);
   const Undistorter u(cam);
   msgs::Image wrong{0, cv::Mat(100, 100, CV_8UC3, cv::Scalar::all(0))};
   CHECK_THROWS_AS(u.Undistort(wrong), std::invalid_argument);
@@ -99,7 +99,7 @@ TEST_CASE("The undistorted camera matrix alone is the one the Undistorter maps t
   }
   UndistorterParams bad;
   bad.border_grey = 300;
-  CHECK_THROWS_AS(UndistortedCameraMatrix(cam, bad), std::invalid_argument);
+  CHECK_THROWS_AS(UndistortedCameraMatrix(cam, bad), boomerang::ParamError);
 }
 
 }  // namespace boomerang::nav

@@ -107,8 +107,8 @@ TEST_CASE("Barometer determinism: same seed identical and other seed different",
 TEST_CASE("Barometer rejects out-of-range parameters", "[barometer]") {
   BarometerParams p;
   p.noise_sigma_pa = -1.0;
-  CHECK_THROWS_AS(Barometer(p, Rng(1)), std::invalid_argument);
+  CHECK_THROWS_AS(Barometer(p, Rng(1)), boomerang::ParamError);
   p = BarometerParams{};
   p.ground_altitude_m = 20000.0;
-  CHECK_THROWS_AS(Barometer(p, Rng(1)), std::invalid_argument);
+  CHECK_THROWS_AS(Barometer(p, Rng(1)), boomerang::ParamError);
 }

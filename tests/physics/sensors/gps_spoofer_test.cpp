@@ -52,5 +52,5 @@ TEST_CASE("A disabled spoofer, or a fix without position, passes through", "[sen
   none.has_fix = false;
   CHECK(physics::GpsSpoofer(p).Apply(none).p_W == none.p_W);
   p.ramp_s = -1.0;
-  CHECK_THROWS_AS(physics::GpsSpoofer(p), std::invalid_argument);
+  CHECK_THROWS_AS(physics::GpsSpoofer(p), boomerang::ParamError);
 }

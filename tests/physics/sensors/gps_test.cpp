@@ -207,11 +207,11 @@ TEST_CASE("GPS determinism: same seed identical and other seed different and jam
 TEST_CASE("GPS rejects out-of-range parameters", "[gps]") {
   GpsParams p;
   p.gm_time_constant_s = 0.0;
-  CHECK_THROWS_AS(Gps(p, Rng(1)), std::invalid_argument);
+  CHECK_THROWS_AS(Gps(p, Rng(1)), boomerang::ParamError);
   p = GpsParams{};
   p.satellites = 300;
-  CHECK_THROWS_AS(Gps(p, Rng(1)), std::invalid_argument);
+  CHECK_THROWS_AS(Gps(p, Rng(1)), boomerang::ParamError);
   p = GpsParams{};
   p.reacquisition_s = -1.0;
-  CHECK_THROWS_AS(Gps(p, Rng(1)), std::invalid_argument);
+  CHECK_THROWS_AS(Gps(p, Rng(1)), boomerang::ParamError);
 }

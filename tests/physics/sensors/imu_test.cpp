@@ -196,11 +196,11 @@ TEST_CASE("IMU determinism: the same seed gives identical samples and another se
 TEST_CASE("IMU rejects out-of-range parameters", "[imu]") {
   ImuParams p;
   p.rate_hz = 0.0;
-  CHECK_THROWS_AS(Imu(p, Rng(1)), std::invalid_argument);
+  CHECK_THROWS_AS(Imu(p, Rng(1)), boomerang::ParamError);
   p = ImuParams{};
   p.gyro_noise_density = -1.0;
-  CHECK_THROWS_AS(Imu(p, Rng(1)), std::invalid_argument);
+  CHECK_THROWS_AS(Imu(p, Rng(1)), boomerang::ParamError);
   p = ImuParams{};
   p.accel_range = std::nan("");
-  CHECK_THROWS_AS(Imu(p, Rng(1)), std::invalid_argument);
+  CHECK_THROWS_AS(Imu(p, Rng(1)), boomerang::ParamError);
 }

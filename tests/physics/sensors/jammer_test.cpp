@@ -68,14 +68,14 @@ TEST_CASE("Jammer off or jamming only one of GPS and RC", "[jammer]") {
 TEST_CASE("Jammer rejects out-of-range parameters", "[jammer]") {
   JammerParams p = Placed();
   p.radius_m = -1.0;
-  CHECK_THROWS_AS(Jammer(p), std::invalid_argument);
+  CHECK_THROWS_AS(Jammer(p), boomerang::ParamError);
   p = Placed();
   p.start_time_s = 10.0;
   p.end_time_s = 5.0;
-  CHECK_THROWS_AS(Jammer(p), std::invalid_argument);
+  CHECK_THROWS_AS(Jammer(p), boomerang::ParamError);
   p = Placed();
   p.start_time_s = -1.0;
-  CHECK_THROWS_AS(Jammer(p), std::invalid_argument);
+  CHECK_THROWS_AS(Jammer(p), boomerang::ParamError);
 }
 
 TEST_CASE("Jammer with a switch-on distance stays off until the vehicle is that far out, then stays on",
@@ -100,5 +100,5 @@ TEST_CASE("Jammer with a switch-on distance stays off until the vehicle is that 
   CHECK(j.IsJamming(near, FromSeconds(4.0)));
   CHECK(j.switched_on_ns() == FromSeconds(3.0));
   p.switch_on_distance_m = -1.0;
-  CHECK_THROWS_AS(Jammer(p), std::invalid_argument);
+  CHECK_THROWS_AS(Jammer(p), boomerang::ParamError);
 }

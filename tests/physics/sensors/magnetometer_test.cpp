@@ -102,8 +102,8 @@ TEST_CASE("Magnetometer determinism: same seed identical and other seed differen
 TEST_CASE("Magnetometer rejects out-of-range parameters", "[magnetometer]") {
   MagnetometerParams p;
   p.inclination_deg = 91.0;
-  CHECK_THROWS_AS(Magnetometer(p, Rng(1)), std::invalid_argument);
+  CHECK_THROWS_AS(Magnetometer(p, Rng(1)), boomerang::ParamError);
   p = MagnetometerParams{};
   p.noise_sigma_T = -1e-9;
-  CHECK_THROWS_AS(Magnetometer(p, Rng(1)), std::invalid_argument);
+  CHECK_THROWS_AS(Magnetometer(p, Rng(1)), boomerang::ParamError);
 }

@@ -39,5 +39,5 @@ TEST_CASE("RC link is up unless jammed and holds the last switch while down", "[
 TEST_CASE("RC link rejects a non-positive rate", "[rc_link]") {
   RcLinkParams p;
   p.rate_hz = 0.0;
-  CHECK_THROWS_AS(RcLink(p), std::invalid_argument);
+  CHECK_THROWS_AS(RcLink(p), boomerang::ParamError);
 }

@@ -1,6 +1,6 @@
-# rig/base: the bottom layer (random streams, parameter lists, bad input).
+# rig/base: the bottom layer (random streams, parameter lists and their checks).
 boomerang_test(rig_base_tests
-  SOURCES rng_test.cpp
+  SOURCES rng_test.cpp params_test.cpp
   LINKS boomerang_base
   LABELS rig)
 

@@ -122,7 +122,7 @@ TEST_CASE("Target: the planned views fit the frame, the camera above the board",
   CHECK(texture.rows == (6 + 1 + 2) * 128);
   CalibrationTargetParams bad;
   bad.cols = bad.rows = 6;
-  CHECK_THROWS_AS(CalibrationTarget(params, bad), std::invalid_argument);
+  CHECK_THROWS_AS(CalibrationTarget(params, bad), boomerang::ParamError);
 }
 
 TEST_CASE("Calibration on the synthetic views recovers the true camera", "[rig][calibration]") {

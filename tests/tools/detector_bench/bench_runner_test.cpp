@@ -124,7 +124,7 @@ TEST_CASE("An unavailable detector stays in the results, with its reason", "[rig
   CHECK(r[1].pairs[0].tracking.TrackedPercent() == Approx(100.0));
   BenchParams bad;
   bad.time_repeats = 0;
-  CHECK_THROWS_AS(RunBench(set, {"STAR"}, bad, nullptr), std::invalid_argument);
+  CHECK_THROWS_AS(RunBench(set, {"STAR"}, bad, nullptr), boomerang::ParamError);
 }
 
 }  // namespace boomerang::tools::detector_bench

@@ -3,6 +3,8 @@
 #include <catch2/catch.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "rig/base/bad_input.h"
+
 namespace boomerang::tools::detector_bench {
 
 TEST_CASE("The registry has the paper's seven detectors and the five added ones", "[rig][detector_bench]") {
@@ -34,7 +36,7 @@ TEST_CASE("Detector lists: all, case, duplicates, unknown names", "[rig][detecto
   CHECK(ParseDetectorList("") == DetectorNames());
   CHECK(ParseDetectorList("orb, fast,ORB") == std::vector<std::string>{"ORB", "FAST"});
   CHECK_THROWS_WITH(ParseDetectorList("ORB,nope"), Catch::Contains("unknown detector 'NOPE'"));
-  CHECK_THROWS_AS(ParseDetectorList(","), std::invalid_argument);
+  CHECK_THROWS_AS(ParseDetectorList(","), boomerang::BadInput);
 }
 
 TEST_CASE("Borrowed ORB descriptors keep the detector's own keypoints", "[rig][detector_bench]") {

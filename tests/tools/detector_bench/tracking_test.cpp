@@ -40,7 +40,7 @@ TEST_CASE("Tracking: found within epsilon at the predicted position, drift, elig
 
   TrackingParams bad;
   bad.epsilon_px = 0.0;
-  CHECK_THROWS_AS(TrackFeatures(a, b, shift, size, bad), std::invalid_argument);
+  CHECK_THROWS_AS(TrackFeatures(a, b, shift, size, bad), boomerang::ParamError);
 }
 
 }  // namespace boomerang::tools::detector_bench

@@ -184,9 +184,8 @@ TEST_CASE("A broken line before the last is an error naming the file and the lin
   try {
     boomerang::tools::trials::ReadResults(path, true);
     FAIL("no error");
-  } catch (const ConfigError& e) {
-    CHECK(e.line() == 2);
-    CHECK_THAT(e.what(), Catch::Contains("bad.jsonl"));
+  } catch (const boomerang::tools::trials::ResultsFileError& e) {
+    CHECK_THAT(e.what(), Catch::StartsWith(path + ":2: not a results line"));
   }
   fs::remove(path);
 }
