@@ -77,3 +77,18 @@ function(boomerang_check_layer dir)
     endwhile()
   endforeach()
 endfunction()
+
+# boomerang_embed_text(TARGET INPUT NAMESPACE SYMBOL): compiles the text file INPUT (relative
+# to the calling folder) into TARGET as `const char* const NAMESPACE::SYMBOL`, regenerated
+# when the file changes: a shader lives in a .glsl file of its own, not in a C++ string.
+function(boomerang_embed_text target input namespace symbol)
+  get_filename_component(name ${input} NAME_WE)
+  set(output ${CMAKE_CURRENT_BINARY_DIR}/embedded/${name}.cpp)
+  add_custom_command(
+    OUTPUT ${output}
+    COMMAND ${CMAKE_COMMAND} -DINPUT=${CMAKE_CURRENT_SOURCE_DIR}/${input} -DOUTPUT=${output}
+            -DNAMESPACE=${namespace} -DSYMBOL=${symbol} -P ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${input} ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
+    COMMENT "Embedding ${input}")
+  target_sources(${target} PRIVATE ${output})
+endfunction()

@@ -30,5 +30,7 @@ boomerang_library(boomerang_render
   LINKS boomerang_base Eigen3::Eigen opencv_core opencv_imgproc opencv_imgcodecs
   PRIVATE_LINKS OpenGL::EGL ${BOOMERANG_GLESV2_LIBRARY})
 target_include_directories(boomerang_render SYSTEM PRIVATE ${BOOMERANG_GLES3_INCLUDE_DIR})
+# The generated world's shader, kept as GLSL and compiled in as a string.
+boomerang_embed_text(boomerang_render shaders/generated_world.glsl boomerang::render kGeneratedWorldGlsl)
 # Where the data search path starts (<repo>/../shared/data, <repo>/data).
 target_compile_definitions(boomerang_render PRIVATE BOOMERANG_REPO_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,5 +1,5 @@
 #pragma once
-// One trial: the fixed-order loop of DESIGN.md over a scenario and a seed.
+// One trial: the fixed-order loop of docs/architecture.md ("one tick") over a scenario and a seed.
 //   each tick: 1 physics step, 2 sensors due, 3 camera (later), 4 nav tasks due,
 //   5 record and metrics.
 // Same scenario + seed + binary => the same state_hash and the same recorded bytes.

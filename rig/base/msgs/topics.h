@@ -1,5 +1,5 @@
 #pragma once
-// Topic names: the paper's Table 3, plus the topics DESIGN.md adds.
+// Topic names: the paper's Table 3, plus the topics the rig adds (docs/architecture.md).
 namespace boomerang::msgs::topics {
 
 inline constexpr const char* kStatusDrone = "/drone/status/drone";
