@@ -9,6 +9,8 @@ namespace boomerang::rig {
 namespace {
 const cv::Scalar kInk(40, 40, 40);
 const cv::Scalar kGrid(225, 225, 225);
+// Room left of the axes for the tick labels and, beside them, the upright y label.
+constexpr int kLeftMargin = 88;
 
 // A "nice" tick step (1, 2 or 5 times a power of ten) for about `target` ticks.
 double NiceStep(double span, int target) {
@@ -20,7 +22,24 @@ double NiceStep(double span, int target) {
   return 10 * mag;
 }
 
+// Text turned a quarter left (reading bottom to top), centred on `centre`: drawn on the
+// region turned a quarter right and turned back, so the background stays as it was.
+void PutTextUpwards(cv::Mat& canvas, const std::string& text, cv::Point centre, int font, double scale,
+                    const cv::Scalar& color) {
+  int baseline = 0;
+  const cv::Size size = cv::getTextSize(text, font, scale, 1, &baseline);
+  const int w = size.height + baseline + 2, h = size.width + 2;  // the region on the canvas
+  const cv::Rect region = cv::Rect(centre.x - w / 2, centre.y - h / 2, w, h) & cv::Rect(0, 0, canvas.cols, canvas.rows);
+  if (region.empty()) return;
+  cv::Mat turned;
+  cv::rotate(canvas(region), turned, cv::ROTATE_90_CLOCKWISE);
+  cv::putText(turned, text, {1, turned.rows - baseline - 1}, font, scale, color, 1, cv::LINE_AA);
+  cv::rotate(turned, turned, cv::ROTATE_90_COUNTERCLOCKWISE);
+  turned.copyTo(canvas(region));
+}
+
 std::string Label(double v, double step) {
+  if (std::abs(v) < 1e-9 * step) v = 0.0;  // a tick at zero reached by steps is -1e-14, not "-0"
   char buf[32];
   if (step >= 1.0) {
     std::snprintf(buf, sizeof buf, "%.0f", v);
@@ -34,7 +53,7 @@ std::string Label(double v, double step) {
 PlotAxes::PlotAxes(cv::Mat& canvas, cv::Rect area, double x_min, double x_max, double y_min, double y_max,
                    bool equal_aspect)
     : canvas_(canvas),
-      plot_(area.x + 70, area.y + 30, area.width - 90, area.height - 75),
+      plot_(area.x + kLeftMargin, area.y + 30, area.width - kLeftMargin - 20, area.height - 75),
       x_min_(x_min), x_max_(x_max), y_min_(y_min), y_max_(y_max) {
   if (equal_aspect) {
     const double sx = (x_max_ - x_min_) / plot_.width, sy = (y_max_ - y_min_) / plot_.height;
@@ -81,7 +100,8 @@ void PlotAxes::DrawFrame(const std::string& title, const std::string& x_label, c
   cv::putText(canvas_, title, {plot_.x, plot_.y - 10}, font, 0.55, kInk, 1, cv::LINE_AA);
   cv::putText(canvas_, x_label, {plot_.x + plot_.width / 2 - 30, plot_.y + plot_.height + 40}, font, 0.45, kInk, 1,
               cv::LINE_AA);
-  cv::putText(canvas_, y_label, {plot_.x - 65, plot_.y - 10}, font, 0.45, kInk, 1, cv::LINE_AA);
+  // Upright along the left edge, clear of the title above the axes and the tick labels.
+  PutTextUpwards(canvas_, y_label, {plot_.x - kLeftMargin + 12, plot_.y + plot_.height / 2}, font, 0.45, kInk);
 }
 
 void PlotAxes::Polyline(const std::vector<cv::Point2d>& data, const cv::Scalar& color, int thickness) {
