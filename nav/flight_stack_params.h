@@ -18,8 +18,8 @@ struct FlightStackParams {
   // EKF2 does the same): covariance propagation at 1 kHz would cost more than the
   // physics. Must divide the IMU rate.
   double filter_rate_hz = 250.0;
-  double imu_rate_hz = 1000.0;  // what the IMU delivers, Hz (the rig copies the sensor's)
-  double arm_delay_s = 0.5;     // s after the estimator is initialised before the motors spin up
+  double imu_rate_hz = 1000.0;    // what the IMU delivers, Hz (the rig copies the sensor's)
+  double arm_delay_s = 0.5;       // s after the estimator is initialised before the motors spin up
   double liftoff_height_m = 1.0;  // below this on take-off the horizontal loops are held reset, m
 
   // The YAML's `nav:` mapping. The estimator, the gains and the mission have sections of

@@ -92,15 +92,14 @@ void VisualNavigation::OnFrame(const msgs::Image& frame, Estimator& estimator, b
   if (map_frame) Map(At(estimator.Estimate(), t));
 }
 
-void VisualNavigation::Localise(Estimator& estimator, const msgs::NavEstimate& pred, bool gps_good,
-                                msgs::TimeNs t) {
+void VisualNavigation::Localise(Estimator& estimator, const msgs::NavEstimate& pred, bool gps_good, msgs::TimeNs t) {
   Eskf& eskf = estimator.eskf();
   // A map built on GPS poses is absolute, however fresh; one grown from odometry is only
   // worth matching where it is old (a loop closed), see min_point_age_s.
   const std::uint32_t newest =
       had_gps_ ? frame_index_ + 1 : (frame_index_ > min_age_frames_ ? frame_index_ - min_age_frames_ : 0);
-  last_fix_ = localizer_.Localize(features_, map_, pred.p_WB.head<2>(), YawOf(pred.q_WB), eskf.HorizontalSigma(),
-                                  newest);
+  last_fix_ =
+      localizer_.Localize(features_, map_, pred.p_WB.head<2>(), YawOf(pred.q_WB), eskf.HorizontalSigma(), newest);
   outcome_.localised = true;
   outcome_.fix_accepted = last_fix_.accepted;
   outcome_.matches = last_fix_.alignment.matches;
@@ -116,8 +115,8 @@ void VisualNavigation::Localise(Estimator& estimator, const msgs::NavEstimate& p
     // the GPS is being spoofed. From then on it is not believed.
     const double d = (last_fix_.p_W - pred.p_WB.head<2>()).norm();
     spoof_count_ = d > params_.spoof_distance_m ? spoof_count_ + 1 : 0;
-    const bool gps_jumped = d <= params_.spoof_distance_m &&
-                            eskf.gps_rejections_in_a_row() >= params_.spoof_confirm_rejections;
+    const bool gps_jumped =
+        d <= params_.spoof_distance_m && eskf.gps_rejections_in_a_row() >= params_.spoof_confirm_rejections;
     if ((spoof_count_ >= params_.spoof_confirm_fixes || gps_jumped) && !spoofing_) {
       spoofing_ = true;
       stats_.spoof_detected_at_s = msgs::ToSeconds(t);

@@ -21,9 +21,9 @@
 #include "nav/mapping/grid_map.h"
 #include "nav/vision/camera_intrinsics.h"
 #include "nav/vision/vision_frontend.h"
+#include "nav/visual_navigation_params.h"
 #include "rig/base/msgs/image.h"
 #include "rig/base/msgs/nav_report.h"
-#include "nav/visual_navigation_params.h"
 
 namespace boomerang::nav {
 

@@ -11,8 +11,8 @@
 namespace boomerang::nav {
 
 struct VisualNavigationParams {
-  bool enabled = false;       // the rig turns it on with the camera
-  CameraIntrinsics camera;    // the nav's camera model: its calibration, not the renderer's truth
+  bool enabled = false;          // the rig turns it on with the camera
+  CameraIntrinsics camera;       // the nav's camera model: its calibration, not the renderer's truth
   double camera_rate_hz = 10.0;  // frames per second the camera delivers
   VisionFrontendParams frontend;
   GridMapParams map;
@@ -24,11 +24,11 @@ struct VisualNavigationParams {
   // inserted a dozen times or more, and sightings merge anyway (measured against every
   // 2nd frame: the same loc_rmse to 0.013 m, 30 % less map memory, docs/navigation.md).
   int map_every_n_frames = 5;
-  double min_map_height_m = 8.0;    // no mapping below (the imagery is too soft there), m
+  double min_map_height_m = 8.0;  // no mapping below (the imagery is too soft there), m
   // Map fixes use only points first seen at least this long ago, s: a point the
   // previous frame just put there would make odometry look like an absolute fix.
   double min_point_age_s = 5.0;
-  int check_every_n_frames = 5;     // with GPS, a map fix this often against spoofing
+  int check_every_n_frames = 5;  // with GPS, a map fix this often against spoofing
   // Spoofing, two ways. A GPS that jumps: the filter's gate refuses it
   // spoof_confirm_rejections times in a row while a map fix agrees with the estimate
   // (within spoof_distance_m); while the gate refuses, every frame is checked. A GPS
@@ -36,9 +36,9 @@ struct VisualNavigationParams {
   // than spoof_distance_m from it. (A slow walk-off over ground never mapped before
   // moves the new map with it and is not seen until ground mapped earlier comes back
   // into view.)
-  double spoof_distance_m = 15.0;   // m
+  double spoof_distance_m = 15.0;  // m
   int spoof_confirm_fixes = 3;
-  int spoof_confirm_rejections = 3; // keep below EskfParams::gps_reset_after_rejections
+  int spoof_confirm_rejections = 3;  // keep below EskfParams::gps_reset_after_rejections
   // After this many accepted map fixes in a row that the filter's gate refused (it
   // drifted too far on dead reckoning), the position is reset to the fix.
   int reset_after_refusals = 5;

@@ -20,8 +20,7 @@ MotorMounts MotorMountsFor(const AirframeParams& airframe) {
 
 double HoverPower(const AirframeParams& airframe, double gravity_mps2) {
   const MotorParams& m = airframe.motor;
-  const double rpm = std::sqrt(airframe.mass_kg * gravity_mps2 /
-                               (msgs::kMotorCount * m.thrust_coefficient_n_per_rpm2));
+  const double rpm = std::sqrt(airframe.mass_kg * gravity_mps2 / (msgs::kMotorCount * m.thrust_coefficient_n_per_rpm2));
   return (rpm - m.idle_rpm) / (m.max_rpm - m.idle_rpm);
 }
 

@@ -43,7 +43,7 @@ struct AirframeParams {
   // Drag on the air-relative velocity v_B (body axes):
   //   F_B = -(linear_drag .* v_B) - 0.5 rho Cd (drag_area .* v_B) |v_B|
   Eigen::Vector3d linear_drag_n_per_mps{0.18, 0.18, 0.18};  // N/(m/s), rotor (induced) drag; >= 0
-  Eigen::Vector3d drag_area_m2{0.035, 0.035, 0.060};       // m^2, reference area per body axis; >= 0
+  Eigen::Vector3d drag_area_m2{0.035, 0.035, 0.060};        // m^2, reference area per body axis; >= 0
   double drag_coefficient = 1.0;                            // Cd, dimensionless; >= 0
 
   double contact_friction = 0.8;  // landing gear friction coefficient (Bullet multiplies the ground's); [0, 10]

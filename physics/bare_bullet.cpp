@@ -4,9 +4,8 @@
 
 namespace boomerang::physics {
 
-BareBulletWorld::BareBulletWorld(const AirframeParams& airframe, const EnvironmentParams& env,
-                                 double dt_s, const Eigen::Vector3d& p_W0, double yaw0_rad,
-                                 const Eigen::Vector3d& w_W0)
+BareBulletWorld::BareBulletWorld(const AirframeParams& airframe, const EnvironmentParams& env, double dt_s,
+                                 const Eigen::Vector3d& p_W0, double yaw0_rad, const Eigen::Vector3d& w_W0)
     : scene_(std::make_unique<BulletScene>(airframe, env, dt_s, p_W0, yaw0_rad)) {
   scene_->body().setAngularVelocity(btVector3(w_W0.x(), w_W0.y(), w_W0.z()));
 }

@@ -24,8 +24,8 @@ class BulletScene;
 class BareBulletWorld {
  public:
   BareBulletWorld(const AirframeParams& airframe, const EnvironmentParams& env, double dt_s,
-                  const Eigen::Vector3d& p_W0 = Eigen::Vector3d(0.0, 0.0, 1.0e6),
-                  double yaw0_rad = 0.0, const Eigen::Vector3d& w_W0 = Eigen::Vector3d::Zero());
+                  const Eigen::Vector3d& p_W0 = Eigen::Vector3d(0.0, 0.0, 1.0e6), double yaw0_rad = 0.0,
+                  const Eigen::Vector3d& w_W0 = Eigen::Vector3d::Zero());
   ~BareBulletWorld();
   BareBulletWorld(BareBulletWorld&&) noexcept;
   BareBulletWorld& operator=(BareBulletWorld&&) noexcept;

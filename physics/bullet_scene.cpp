@@ -14,8 +14,7 @@ namespace {
 // points (beyond ~2 cm), so no stale contact is left behind.
 constexpr double kNarrowphaseClearanceM = 0.5;
 
-void NearCallback(btBroadphasePair& pair, btCollisionDispatcher& dispatcher,
-                  const btDispatcherInfo& info) {
+void NearCallback(btBroadphasePair& pair, btCollisionDispatcher& dispatcher, const btDispatcherInfo& info) {
   const auto* object0 = static_cast<const btCollisionObject*>(pair.m_pProxy0->m_clientObject);
   const btBroadphaseProxy* moving = object0->isStaticObject() ? pair.m_pProxy1 : pair.m_pProxy0;
   if (moving->m_aabbMin.z() > kNarrowphaseClearanceM) return;
@@ -24,8 +23,8 @@ void NearCallback(btBroadphasePair& pair, btCollisionDispatcher& dispatcher,
 
 }  // namespace
 
-BulletScene::BulletScene(const AirframeParams& airframe, const EnvironmentParams& env,
-                         double dt_s, const Eigen::Vector3d& p_W0, double yaw0_rad)
+BulletScene::BulletScene(const AirframeParams& airframe, const EnvironmentParams& env, double dt_s,
+                         const Eigen::Vector3d& p_W0, double yaw0_rad)
     : dt_s_(dt_s) {
   if (!(dt_s > 0.0)) throw std::invalid_argument("physics: dt_s must be > 0");
   if (!(airframe.mass_kg > 0.0) || !(airframe.inertia_kgm2.minCoeff() > 0.0) ||
@@ -45,8 +44,8 @@ BulletScene::BulletScene(const AirframeParams& airframe, const EnvironmentParams
   dispatcher_->setNearCallback(NearCallback);
   broadphase_ = std::make_unique<btDbvtBroadphase>();
   solver_ = std::make_unique<btSequentialImpulseConstraintSolver>();
-  world_ = std::make_unique<btDiscreteDynamicsWorld>(dispatcher_.get(), broadphase_.get(),
-                                                     solver_.get(), collision_config_.get());
+  world_ = std::make_unique<btDiscreteDynamicsWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(),
+                                                     collision_config_.get());
   world_->setGravity(btVector3(0.0, 0.0, -env.gravity_mps2));
   {
     btContactSolverInfo& solver = world_->getSolverInfo();
@@ -72,8 +71,7 @@ BulletScene::BulletScene(const AirframeParams& airframe, const EnvironmentParams
   const Eigen::Vector3d half = 0.5 * airframe.collision_box_m;
   box_shape_ = std::make_unique<btBoxShape>(btVector3(half.x(), half.y(), half.z()));
   {
-    const btVector3 inertia(airframe.inertia_kgm2.x(), airframe.inertia_kgm2.y(),
-                            airframe.inertia_kgm2.z());
+    const btVector3 inertia(airframe.inertia_kgm2.x(), airframe.inertia_kgm2.y(), airframe.inertia_kgm2.z());
     btRigidBody::btRigidBodyConstructionInfo ci(airframe.mass_kg, nullptr, box_shape_.get(), inertia);
     ci.m_friction = airframe.contact_friction;
     ci.m_restitution = 0.0;
@@ -85,9 +83,8 @@ BulletScene::BulletScene(const AirframeParams& airframe, const EnvironmentParams
     body_ = std::make_unique<btRigidBody>(ci);
   }
   // The given diagonal inertia, not the box's own: the mass is not spread like a solid box.
-  body_->setMassProps(airframe.mass_kg, btVector3(airframe.inertia_kgm2.x(),
-                                                  airframe.inertia_kgm2.y(),
-                                                  airframe.inertia_kgm2.z()));
+  body_->setMassProps(airframe.mass_kg,
+                      btVector3(airframe.inertia_kgm2.x(), airframe.inertia_kgm2.y(), airframe.inertia_kgm2.z()));
   body_->updateInertiaTensor();
   // A drone resting on the ground must still answer its motors: never sleep.
   body_->setActivationState(DISABLE_DEACTIVATION);

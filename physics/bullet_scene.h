@@ -16,8 +16,8 @@ class BulletScene {
  public:
   // p_W0: x, y of the ground point under the centre of mass; z the height of the box's
   // bottom above the ground (0 = resting on it). yaw0_rad: heading about +z (0 = body x east).
-  BulletScene(const AirframeParams& airframe, const EnvironmentParams& env, double dt_s,
-              const Eigen::Vector3d& p_W0, double yaw0_rad);
+  BulletScene(const AirframeParams& airframe, const EnvironmentParams& env, double dt_s, const Eigen::Vector3d& p_W0,
+              double yaw0_rad);
   ~BulletScene();
   BulletScene(const BulletScene&) = delete;
   BulletScene& operator=(const BulletScene&) = delete;

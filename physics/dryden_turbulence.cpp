@@ -23,8 +23,7 @@ DrydenScales LowAltitudeDrydenScales(double height_m, double w20_mps) {
   return d;
 }
 
-DrydenTurbulence::DrydenTurbulence(const TurbulenceParams& params, double dt_s,
-                                   double wind_from_deg, Rng rng)
+DrydenTurbulence::DrydenTurbulence(const TurbulenceParams& params, double dt_s, double wind_from_deg, Rng rng)
     : params_(params), dt_s_(dt_s), rng_(rng) {
   const double b = wind_from_deg * kDegToRad;
   downwind_W_ = Eigen::Vector3d(-std::sin(b), -std::cos(b), 0.0);

@@ -10,8 +10,8 @@
 // field moves past the vehicle (Taylor's hypothesis): the airspeed against the mean wind.
 #include <Eigen/Core>
 
-#include "rig/base/rng.h"
 #include "rig/base/params.h"
+#include "rig/base/rng.h"
 
 namespace boomerang::physics {
 

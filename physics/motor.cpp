@@ -32,8 +32,10 @@ void Motor::Step(double power, double dt_s) {
 
 double Motor::ReactionTorque() const {
   switch (params_.torque_model) {
-    case TorqueModel::kLinear: return params_.torque_coefficient_nm_per_rpm * rpm_;
-    case TorqueModel::kQuadratic: return params_.torque_coefficient_nm_per_rpm2 * rpm_ * rpm_;
+    case TorqueModel::kLinear:
+      return params_.torque_coefficient_nm_per_rpm * rpm_;
+    case TorqueModel::kQuadratic:
+      return params_.torque_coefficient_nm_per_rpm2 * rpm_ * rpm_;
   }
   return 0.0;
 }

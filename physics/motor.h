@@ -21,9 +21,9 @@ std::string_view TorqueModelName(TorqueModel model);  // "linear", "quadratic"
 std::optional<TorqueModel> TorqueModelFromName(std::string_view name);
 
 struct MotorParams {
-  double max_rpm = 7460.0;         // rpm at power 1; > idle_rpm
-  double idle_rpm = 0.0;           // rpm at power 0 (armed idle); [0, max_rpm)
-  double time_constant_s = 0.025;  // s, first-order lag of rpm behind its command; 0 = none; [0, 1]
+  double max_rpm = 7460.0;                          // rpm at power 1; > idle_rpm
+  double idle_rpm = 0.0;                            // rpm at power 0 (armed idle); [0, max_rpm)
+  double time_constant_s = 0.025;                   // s, first-order lag of rpm behind its command; 0 = none; [0, 1]
   double thrust_coefficient_n_per_rpm2 = 1.216e-7;  // kT: thrust = kT * rpm^2; > 0
   TorqueModel torque_model = TorqueModel::kLinear;
   double torque_coefficient_nm_per_rpm = 9.97e-6;    // kQ for kLinear: Q = kQ * rpm; >= 0

@@ -26,8 +26,8 @@ std::array<Motor, msgs::kMotorCount> MakeMotors(const MotorParams& params) {
 
 }  // namespace
 
-World::World(const AirframeParams& airframe, const EnvironmentParams& env, double dt_s,
-             Rng turbulence_rng, const Eigen::Vector3d& p_W0, double yaw0_rad)
+World::World(const AirframeParams& airframe, const EnvironmentParams& env, double dt_s, Rng turbulence_rng,
+             const Eigen::Vector3d& p_W0, double yaw0_rad)
     : airframe_((ValidateParams("airframe", airframe), ValidateParams("environment", env), airframe)),
       dt_s_(dt_s),
       dt_ns_(msgs::FromSeconds(dt_s)),
@@ -168,10 +168,11 @@ void World::FillTruth(const Eigen::Vector3d& wind_W) {
 std::string World::CrashReason() const {
   char text[160];
   switch (crash_cause_) {
-    case CrashCause::kNone: return {};
+    case CrashCause::kNone:
+      return {};
     case CrashCause::kHardTouchdown:
-      std::snprintf(text, sizeof text, "hard touchdown at %.2f m/s (limit %.2f m/s) at t=%.3f s",
-                    crash_value_, airframe_.crash_speed_mps, msgs::ToSeconds(crash_t_));
+      std::snprintf(text, sizeof text, "hard touchdown at %.2f m/s (limit %.2f m/s) at t=%.3f s", crash_value_,
+                    airframe_.crash_speed_mps, msgs::ToSeconds(crash_t_));
       return text;
     case CrashCause::kTippedOver:
       std::snprintf(text, sizeof text, "tipped over to %.1f deg on the ground (limit %.1f deg) at t=%.3f s",

@@ -47,9 +47,8 @@ class World {
   // p_W0: x, y of the ground point under the drone; z the height of the collision box's
   // bottom above the ground, so 0 places it resting on the plane. yaw0_rad: heading,
   // the angle from east (x) to the body's forward axis, counter-clockwise about up.
-  World(const AirframeParams& airframe, const EnvironmentParams& env, double dt_s,
-        Rng turbulence_rng, const Eigen::Vector3d& p_W0 = Eigen::Vector3d::Zero(),
-        double yaw0_rad = 0.0);
+  World(const AirframeParams& airframe, const EnvironmentParams& env, double dt_s, Rng turbulence_rng,
+        const Eigen::Vector3d& p_W0 = Eigen::Vector3d::Zero(), double yaw0_rad = 0.0);
   ~World();
   World(World&&) noexcept;
   World& operator=(World&&) noexcept;

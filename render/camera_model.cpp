@@ -12,8 +12,8 @@ namespace boomerang::render {
 CameraModel::CameraModel(const CameraParams& params) : params_(params) {
   ValidateParams("camera", params_);
   const CameraParams& p = params_;
-  binning_ = std::min(static_cast<double>(p.sensor_width_px) / p.width,
-                      static_cast<double>(p.sensor_height_px) / p.height);
+  binning_ =
+      std::min(static_cast<double>(p.sensor_width_px) / p.width, static_cast<double>(p.sensor_height_px) / p.height);
   if (p.fx > 0.0) {
     fx_ = p.fx;
     fy_ = p.fy > 0.0 ? p.fy : p.fx;

@@ -54,8 +54,17 @@ bool TryDisplay(EGLDisplay display, DisplayState& state, std::string& error) {
     error = "eglInitialize: " + EglErrorText(eglGetError());
     return false;
   }
-  const EGLint attribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_ES3_BIT, EGL_SURFACE_TYPE, EGL_PBUFFER_BIT,
-                            EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8, EGL_NONE};
+  const EGLint attribs[] = {EGL_RENDERABLE_TYPE,
+                            EGL_OPENGL_ES3_BIT,
+                            EGL_SURFACE_TYPE,
+                            EGL_PBUFFER_BIT,
+                            EGL_RED_SIZE,
+                            8,
+                            EGL_GREEN_SIZE,
+                            8,
+                            EGL_BLUE_SIZE,
+                            8,
+                            EGL_NONE};
   EGLConfig config = nullptr;
   EGLint count = 0;
   if (!eglChooseConfig(display, attribs, &config, 1, &count) || count < 1) {
@@ -89,8 +98,7 @@ DisplayState InitDisplay() {
   if (force != "surfaceless" && HasExtension(client, "EGL_EXT_platform_device") &&
       HasExtension(client, "EGL_EXT_device_enumeration")) {
     auto query_devices = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
-    auto query_string =
-        reinterpret_cast<PFNEGLQUERYDEVICESTRINGEXTPROC>(eglGetProcAddress("eglQueryDeviceStringEXT"));
+    auto query_string = reinterpret_cast<PFNEGLQUERYDEVICESTRINGEXTPROC>(eglGetProcAddress("eglQueryDeviceStringEXT"));
     EGLDeviceEXT devices[16];
     EGLint n = 0;
     if (query_devices && query_devices(16, devices, &n)) {
@@ -200,9 +208,9 @@ void EglContext::MakeCurrent() {
   const EGLSurface s = surface_ ? static_cast<EGLSurface>(surface_) : EGL_NO_SURFACE;
   if (!eglMakeCurrent(d.display, s, s, static_cast<EGLContext>(context_))) {
     const EGLint e = eglGetError();
-    throw std::runtime_error("EGL: eglMakeCurrent failed (" + EglErrorText(e) + ")" +
-                             (e == EGL_BAD_ACCESS ? ": the renderer is current on another thread; Release() it there first"
-                                                  : ""));
+    throw std::runtime_error(
+        "EGL: eglMakeCurrent failed (" + EglErrorText(e) + ")" +
+        (e == EGL_BAD_ACCESS ? ": the renderer is current on another thread; Release() it there first" : ""));
   }
 }
 

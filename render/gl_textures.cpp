@@ -67,14 +67,16 @@ cv::Mat HalveRgba(const cv::Mat& src) {
 bool HasBorderClamp() {
   const char* version = reinterpret_cast<const char*>(glGetString(GL_VERSION));
   int major = 0, minor = 0;
-  if (version && std::sscanf(version, "OpenGL ES %d.%d", &major, &minor) == 2 && (major > 3 || (major == 3 && minor >= 2))) {
+  if (version && std::sscanf(version, "OpenGL ES %d.%d", &major, &minor) == 2 &&
+      (major > 3 || (major == 3 && minor >= 2))) {
     return true;
   }
   GLint n = 0;
   glGetIntegerv(GL_NUM_EXTENSIONS, &n);
   for (GLint i = 0; i < n; ++i) {
     const char* e = reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, static_cast<GLuint>(i)));
-    if (e && (std::strcmp(e, "GL_EXT_texture_border_clamp") == 0 || std::strcmp(e, "GL_OES_texture_border_clamp") == 0)) {
+    if (e &&
+        (std::strcmp(e, "GL_EXT_texture_border_clamp") == 0 || std::strcmp(e, "GL_OES_texture_border_clamp") == 0)) {
       return true;
     }
   }
@@ -172,8 +174,7 @@ GLuint AttachDepth(int width, int height) {
 }
 }  // namespace
 
-FrameTarget::FrameTarget(int width, int height, bool mono, bool depth)
-    : width_(width), height_(height), mono_(mono) {
+FrameTarget::FrameTarget(int width, int height, bool mono, bool depth) : width_(width), height_(height), mono_(mono) {
   glGenFramebuffers(1, &fbo_);
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
   glGenRenderbuffers(1, &colour_);

@@ -206,9 +206,15 @@ std::string GroundFragmentShader(const ShaderVariant& v) {
   if (v.contrast && !v.accumulate) s += kContrast;
   s += kOutput;
   switch (v.ground) {
-    case GroundKind::kTexture: s += kTextureGround; break;
-    case GroundKind::kTiledTexture: s += kTiledGround; break;
-    case GroundKind::kGenerated: s += GeneratedWorldGlsl(); break;
+    case GroundKind::kTexture:
+      s += kTextureGround;
+      break;
+    case GroundKind::kTiledTexture:
+      s += kTiledGround;
+      break;
+    case GroundKind::kGenerated:
+      s += GeneratedWorldGlsl();
+      break;
   }
   s += (v.zone_id && v.ground == GroundKind::kGenerated) ? kZoneIdMain : kMain;
   return s;

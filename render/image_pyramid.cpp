@@ -58,8 +58,8 @@ TilePlan PlanTiles(int padded_width, int padded_height, int max_texture_size) {
   plan.margin = kPyramidAlign;
   const int core = (max_texture_size - 2 * plan.margin) / kPyramidAlign * kPyramidAlign;
   if (core < kPyramidAlign) {
-    throw InputError("GL texture size limit " + std::to_string(max_texture_size) + " is too small to tile an image (needs >= " +
-                     std::to_string(3 * kPyramidAlign) + ")");
+    throw InputError("GL texture size limit " + std::to_string(max_texture_size) +
+                     " is too small to tile an image (needs >= " + std::to_string(3 * kPyramidAlign) + ")");
   }
   plan.core_w = std::min(core, padded_width);
   plan.core_h = std::min(core, padded_height);

@@ -16,9 +16,9 @@ constexpr int kPyramidTopLevel = 6;
 constexpr int kPyramidAlign = 1 << kPyramidTopLevel;
 
 struct ImagePyramid {
-  int width = 0;          // the image, px
+  int width = 0;  // the image, px
   int height = 0;
-  int padded_width = 0;   // multiples of kPyramidAlign
+  int padded_width = 0;  // multiples of kPyramidAlign
   int padded_height = 0;
   int fill_grey = 0;            // the padding, and what lies beyond the texture
   std::vector<cv::Mat> levels;  // CV_8UC3 (BGR); level i is padded / 2^i

@@ -81,8 +81,9 @@ std::shared_ptr<const Orthophoto> Orthophoto::Load(const OrthophotoParams& param
   } else {
     world_path = FindWorldFile(image_path);
     if (world_path.empty()) {
-      throw InputError(image_path, 0, "no world file next to the image (looked for .wld, .<e1><e3>w, .<ext>w); "
-                                      "give world_file in the world YAML");
+      throw InputError(image_path, 0,
+                       "no world file next to the image (looked for .wld, .<e1><e3>w, .<ext>w); "
+                       "give world_file in the world YAML");
     }
   }
   const WorldFile world_file = ReadWorldFile(world_path);

@@ -321,7 +321,8 @@ Renderer::Renderer(const CameraModel& camera, std::shared_ptr<const World> world
     : impl_(std::make_unique<Impl>(camera, std::move(world), options)) {
   if (!impl_->world) throw std::invalid_argument("Renderer: null world");
   if (options.max_texture_size != 0 && options.max_texture_size < 3 * kPyramidAlign) {
-    throw std::invalid_argument("RendererOptions.max_texture_size must be 0 or >= " + std::to_string(3 * kPyramidAlign));
+    throw std::invalid_argument("RendererOptions.max_texture_size must be 0 or >= " +
+                                std::to_string(3 * kPyramidAlign));
   }
   try {
     impl_->Init();

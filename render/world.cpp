@@ -33,8 +33,8 @@ std::shared_ptr<const World> World::FromOrthophoto(std::shared_ptr<const Orthoph
   // The image's outer edges are at pixel coordinates -0.5 and size - 0.5.
   const double x0 = -0.5, y0 = -0.5, x1 = orthophoto->width() - 0.5, y1 = orthophoto->height() - 0.5;
   Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
-  for (const Eigen::Vector2d& corner : {Eigen::Vector2d(x0, y0), Eigen::Vector2d(x1, y0), Eigen::Vector2d(x0, y1),
-                                        Eigen::Vector2d(x1, y1)}) {
+  for (const Eigen::Vector2d& corner :
+       {Eigen::Vector2d(x0, y0), Eigen::Vector2d(x1, y0), Eigen::Vector2d(x0, y1), Eigen::Vector2d(x1, y1)}) {
     const Eigen::Vector2d p = orthophoto->PixelToWorld(corner);
     lo = lo.cwiseMin(p);
     hi = hi.cwiseMax(p);

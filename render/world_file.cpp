@@ -111,8 +111,7 @@ class WktParser {
 };
 
 bool IsGeographic(const std::string& k) {
-  return k == "GEOGCS" || k == "GEOGCRS" || k == "GEODCRS" || k == "BASEGEOGCRS" || k == "BASEGEODCRS" ||
-         k == "GEOCCS";
+  return k == "GEOGCS" || k == "GEOGCRS" || k == "GEODCRS" || k == "BASEGEOGCRS" || k == "BASEGEODCRS" || k == "GEOCCS";
 }
 
 // The first UNIT/LENGTHUNIT below `node` outside any geographic sub-system.
@@ -152,7 +151,8 @@ WorldFile ParseWorldFile(const std::string& text, const std::string& name) {
     v[count++] = x;
   }
   if (count < 6) {
-    throw InputError(name, line_no, "world file: expected 6 numbers (A, D, B, E, C, F), found " + std::to_string(count));
+    throw InputError(name, line_no,
+                     "world file: expected 6 numbers (A, D, B, E, C, F), found " + std::to_string(count));
   }
   WorldFile w;
   w.a = v[0];
@@ -171,8 +171,9 @@ LinearUnit ParseWktLinearUnit(const std::string& text, const std::string& name) 
   if (Trim(text).empty()) throw InputError(name, 0, "WKT file is empty");
   const auto root = WktParser(text, name).Parse();
   if (IsGeographic(root->keyword)) {
-    throw InputError(name, 1, "geographic (latitude/longitude) coordinates are not supported: "
-                              "reproject the orthophoto to a projected coordinate system");
+    throw InputError(name, 1,
+                     "geographic (latitude/longitude) coordinates are not supported: "
+                     "reproject the orthophoto to a projected coordinate system");
   }
   LinearUnit unit;
   const WktNode* u = FindLinearUnit(*root);

@@ -8,12 +8,12 @@ namespace boomerang::render {
 // Pixel (col, row), with the centre of the top-left pixel at (0, 0), to map coordinates
 // in the coordinate system's unit: X = a col + b row + c, Y = d col + e row + f.
 struct WorldFile {
-  double a = 1.0;  // X per column (pixel width)
-  double d = 0.0;  // Y per column (rotation)
-  double b = 0.0;  // X per row (rotation)
-  double e = -1.0; // Y per row (minus the pixel height, north up)
-  double c = 0.0;  // X of the top-left pixel's centre
-  double f = 0.0;  // Y of the top-left pixel's centre
+  double a = 1.0;   // X per column (pixel width)
+  double d = 0.0;   // Y per column (rotation)
+  double b = 0.0;   // X per row (rotation)
+  double e = -1.0;  // Y per row (minus the pixel height, north up)
+  double c = 0.0;   // X of the top-left pixel's centre
+  double f = 0.0;   // Y of the top-left pixel's centre
 };
 
 // Parses a world file. Throws InputError(path, line, ...) for a missing file, a line that

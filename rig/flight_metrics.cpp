@@ -131,7 +131,8 @@ nlohmann::json FlightMetrics::Summary() {
       j["overshoot_pct"] = Round(std::max(0.0, l.max_progress_m - l.length_m) / l.length_m * 100.0);
       const bool settled = l.final_error_m <= params_.settle_tolerance_m;
       j["settled"] = settled;
-      j["settling_time_s"] = settled ? nlohmann::json(Round(std::max(0.0, l.last_outside_s - l.start_s))) : nlohmann::json();
+      j["settling_time_s"] =
+          settled ? nlohmann::json(Round(std::max(0.0, l.last_outside_s - l.start_s))) : nlohmann::json();
       j["min_error_m"] = Round(l.min_error_m);
       j["nav_overshoot_pct"] = Round(std::max(0.0, l.nav_max_progress_m - l.length_m) / l.length_m * 100.0);
       const bool nav_settled = l.nav_final_error_m <= params_.settle_tolerance_m;

@@ -28,15 +28,15 @@ struct Leg {
   double start_s = 0.0, end_s = 0.0;
   Eigen::Vector3d start = Eigen::Vector3d::Zero();
   Eigen::Vector3d target = Eigen::Vector3d::Zero();
-  double length_m = 0.0;           // horizontal
-  double max_progress_m = 0.0;     // along the leg direction
-  double last_outside_s = -1.0;    // last time the horizontal error was > tolerance
-  bool settled_window = false;     // a hold window has begun
+  double length_m = 0.0;         // horizontal
+  double max_progress_m = 0.0;   // along the leg direction
+  double last_outside_s = -1.0;  // last time the horizontal error was > tolerance
+  bool settled_window = false;   // a hold window has begun
   double hold_start_s = 0.0;
   double hold_max_alt_error_m = 0.0;
   double hold_max_pos_error_m = 0.0;
   double final_error_m = 0.0;
-  double min_error_m = 1e300;      // closest horizontal approach to the target
+  double min_error_m = 1e300;  // closest horizontal approach to the target
   // The same step response judged on the nav's own estimate: the controller's view,
   // without the GPS error the estimate carries.
   double nav_max_progress_m = 0.0;
@@ -48,12 +48,12 @@ struct Leg {
 };
 
 struct FlightMetricsParams {
-  double settle_tolerance_m = 1.0;      // a step is settled within this horizontal distance
+  double settle_tolerance_m = 1.0;  // a step is settled within this horizontal distance
   // A hold window opens once the vehicle has arrived: within these of the target. The
   // errors over the window are then reported against whatever bound a test sets.
   double hold_alt_tolerance_m = 0.1;
   double hold_pos_tolerance_m = 1.0;
-  double min_step_length_m = 5.0;       // shorter legs are holds, not steps
+  double min_step_length_m = 5.0;  // shorter legs are holds, not steps
 };
 
 class FlightMetrics {
@@ -78,8 +78,8 @@ class FlightMetrics {
   bool had_fix_ = false, lost_fix_ = false;
   double lost_at_s_ = 0.0;
   Eigen::Vector3d lost_at_ = Eigen::Vector3d::Zero();
-  double loc_sq_sum_ = 0.0, loc_max_ = 0.0, loc_last_ = 0.0;          // home frame
-  double loc_abs_sq_sum_ = 0.0, loc_abs_max_ = 0.0;                   // world frame
+  double loc_sq_sum_ = 0.0, loc_max_ = 0.0, loc_last_ = 0.0;  // home frame
+  double loc_abs_sq_sum_ = 0.0, loc_abs_max_ = 0.0;           // world frame
   std::int64_t loc_count_ = 0;
   // Jam hold.
   bool jam_seen_ = false;

@@ -54,7 +54,10 @@ PlotAxes::PlotAxes(cv::Mat& canvas, cv::Rect area, double x_min, double x_max, d
                    bool equal_aspect)
     : canvas_(canvas),
       plot_(area.x + kLeftMargin, area.y + 30, area.width - kLeftMargin - 20, area.height - 75),
-      x_min_(x_min), x_max_(x_max), y_min_(y_min), y_max_(y_max) {
+      x_min_(x_min),
+      x_max_(x_max),
+      y_min_(y_min),
+      y_max_(y_max) {
   if (equal_aspect) {
     const double sx = (x_max_ - x_min_) / plot_.width, sy = (y_max_ - y_min_) / plot_.height;
     const double s = std::max(sx, sy);

@@ -10,8 +10,8 @@
 #include "physics/environment.h"
 #include "physics/sensors/barometer.h"
 #include "physics/sensors/gps.h"
-#include "physics/sensors/imu.h"
 #include "physics/sensors/gps_spoofer.h"
+#include "physics/sensors/imu.h"
 #include "physics/sensors/jammer.h"
 #include "physics/sensors/magnetometer.h"
 #include "physics/sensors/rc_link.h"
@@ -47,7 +47,7 @@ struct SensorSuiteParams {
 
 struct HomeParams {
   Eigen::Vector2d position_m = Eigen::Vector2d::Zero();  // ground point of take-off, world ENU, m
-  double yaw_deg = 0.0;  // heading at take-off, ENU: 0 = facing east, 90 = north
+  double yaw_deg = 0.0;                                  // heading at take-off, ENU: 0 = facing east, 90 = north
 
   template <class Archive>
   void Serialize(Archive* a) {
@@ -59,7 +59,7 @@ struct HomeParams {
 // How far the camera model the nav is given is from the camera that renders: the error
 // of a real calibration (Monte Carlo trials vary it).
 struct CameraCalibrationError {
-  double focal_scale = 1.0;  // the nav's fx and fy are the true ones times this
+  double focal_scale = 1.0;                                      // the nav's fx and fy are the true ones times this
   Eigen::Vector2d principal_point_px = Eigen::Vector2d::Zero();  // added to the nav's cx, cy, px
 
   template <class Archive>
@@ -110,8 +110,8 @@ struct RecordParams {
 };
 
 struct Scenario {
-  std::string name;          // from the file name unless `name:` says otherwise
-  std::string path;          // the file it came from
+  std::string name;  // from the file name unless `name:` says otherwise
+  std::string path;  // the file it came from
   std::string description;
   int physics_rate_hz = 1000;  // physics ticks per second; divides 1e9
   double duration_s = 120.0;   // sim time limit; the outcome is `timeout` past it
@@ -126,8 +126,8 @@ struct Scenario {
   std::string gain_profile = "tuned";
   nav::FlightStackParams nav;  // estimator, gains (profile + overrides), mission
   CameraSetup camera;
-  std::string world_file;       // the world YAML (default: data/worlds/generated.yaml)
-  render::WorldParams world;    // the ground texture; its frame is the physics world frame
+  std::string world_file;     // the world YAML (default: data/worlds/generated.yaml)
+  render::WorldParams world;  // the ground texture; its frame is the physics world frame
   RecordParams record;
 
   // The keys of the scenario's top level itself; each section has its own list, bound by

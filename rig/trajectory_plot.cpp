@@ -1,8 +1,8 @@
 #include "rig/trajectory_plot.h"
 
+#include <cmath>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-#include <cmath>
 #include <stdexcept>
 
 #include "rig/plot_axes.h"
@@ -10,7 +10,7 @@
 namespace boomerang::rig {
 
 namespace {
-const cv::Scalar kTrue(180, 90, 20);      // blue (BGR)
+const cv::Scalar kTrue(180, 90, 20);       // blue (BGR)
 const cv::Scalar kEstimate(20, 130, 240);  // orange
 const cv::Scalar kSetpoint(90, 170, 60);   // green
 const cv::Scalar kJammer(40, 40, 200);     // red
@@ -18,7 +18,8 @@ const cv::Scalar kMap(200, 200, 200);      // light grey
 const cv::Scalar kGpsLost(160, 30, 160);   // purple
 }  // namespace
 
-void WriteTrajectoryPlot(const std::string& path, const std::vector<TrajectoryRow>& rows, const PlotAnnotations& notes) {
+void WriteTrajectoryPlot(const std::string& path, const std::vector<TrajectoryRow>& rows,
+                         const PlotAnnotations& notes) {
   cv::Mat canvas(900, 1300, CV_8UC3, cv::Scalar(255, 255, 255));
   if (rows.empty()) throw std::runtime_error(path + ": no trajectory to plot");
 
@@ -95,8 +96,9 @@ void WriteTrajectoryPlot(const std::string& path, const std::vector<TrajectoryRo
   err.DrawFrame("localisation error (horizontal, nav estimate vs truth)", "t [s]", "error [m]");
   if (lost_t >= 0.0) err.Polyline({{lost_t, 0.0}, {lost_t, e_max * 1.05}}, kGpsLost, 1);
   err.Polyline(error_t, kEstimate, 1);
-  err.Legend(lost_t >= 0.0 ? std::vector<std::pair<std::string, cv::Scalar>>{{"error", kEstimate}, {"GPS lost", kGpsLost}}
-                           : std::vector<std::pair<std::string, cv::Scalar>>{{"error", kEstimate}});
+  err.Legend(lost_t >= 0.0
+                 ? std::vector<std::pair<std::string, cv::Scalar>>{{"error", kEstimate}, {"GPS lost", kGpsLost}}
+                 : std::vector<std::pair<std::string, cv::Scalar>>{{"error", kEstimate}});
 
   PlotAxes side(canvas, {640, 0, 660, 450}, t0, t1, z0, z1);
   side.DrawFrame("height", "t [s]", "z [m]");

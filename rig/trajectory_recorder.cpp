@@ -46,8 +46,10 @@ TrajectoryRow MakeRow(const physics::Truth& truth, const msgs::NavEstimate& est,
 void WriteTrajectoryCsv(const std::string& path, const std::vector<TrajectoryRow>& rows) {
   std::FILE* f = std::fopen(path.c_str(), "w");
   if (!f) throw std::runtime_error(path + ": cannot write");
-  std::fputs("t,x,y,z,vx,vy,vz,roll,pitch,yaw,est_x,est_y,est_z,est_yaw,gps_ok,mode,dest_x,dest_y,dest_z,"
-             "rpm0,rpm1,rpm2,rpm3\n", f);
+  std::fputs(
+      "t,x,y,z,vx,vy,vz,roll,pitch,yaw,est_x,est_y,est_z,est_yaw,gps_ok,mode,dest_x,dest_y,dest_z,"
+      "rpm0,rpm1,rpm2,rpm3\n",
+      f);
   for (const auto& r : rows) {
     std::fprintf(f,
                  "%.3f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.5f,%.5f,%.5f,%.4f,%.4f,%.4f,%.5f,%d,%s,%.3f,%.3f,%.3f,"

@@ -23,15 +23,15 @@ struct TrialResult {
   std::string outcome_reason;  // one line, for people
   std::string state_hash;      // hex of the truth hash over every tick
   double sim_time_s = 0.0;
-  double home_error_m = 0.0;   // horizontal distance from take-off at the end
+  double home_error_m = 0.0;                         // horizontal distance from take-off at the end
   Eigen::Vector2d home_W = Eigen::Vector2d::Zero();  // the take-off point, world
   std::int64_t ticks = 0;
   nlohmann::json metrics;
   std::vector<msgs::MissionEvent> events;
   std::vector<TrajectoryRow> trajectory;  // world frame
   std::int64_t camera_frames = 0;
-  std::string camera_backend;  // the EGL backend that drew them
-  std::string video_path;      // where the video went, if one was asked for
+  std::string camera_backend;                 // the EGL backend that drew them
+  std::string video_path;                     // where the video went, if one was asked for
   std::vector<Eigen::Vector2d> map_points_W;  // the nav's ground map at the end, world frame
   std::vector<VisionLogRow> vision_log;       // one row per frame the nav received
 };

@@ -81,7 +81,8 @@ nlohmann::json RunBenchClosedLoop(const BenchClosedLoopOptions& o) {
     std::vector<cv::KeyPoint> keypoints;
     double render_s = 0.0, orb_s = 0.0;
     std::int64_t frames = 0;
-    const std::size_t every = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(base.record.rate_hz / 10.0)));
+    const std::size_t every =
+        std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(base.record.rate_hz / 10.0)));
     for (std::size_t i = 0; i < track.size(); i += every) {
       const rig::TrajectoryRow& row = track[i];
       const double mpp = std::max(row.z, 1.0) / model.fx();

@@ -15,8 +15,9 @@
 
 #include "render/data_path.h"
 #include "render/input_error.h"
-#include "rig/base/bad_input.h"
 #include "render/renderer.h"
+#include "rig/base/bad_input.h"
+#include "rig/base/rng.h"
 #include "rig/config/render_config.h"
 #include "tools/detector_bench/bench_runner.h"
 #include "tools/detector_bench/detector_registry.h"
@@ -26,7 +27,6 @@
 #include "tools/detector_bench/report_plots.h"
 #include "tools/detector_bench/table_rows.h"
 #include "tools/exit_codes.h"
-#include "rig/base/rng.h"
 
 namespace boomerang::tools {
 
@@ -120,7 +120,6 @@ cv::Mat ReadImage(const std::string& path) {
   return m;
 }
 
-
 int BenchDetectors(const BenchDetectorsOptions& options, std::ostream& out, std::ostream& err) {
   const auto start = std::chrono::steady_clock::now();
   std::vector<std::string> detectors;
@@ -179,15 +178,15 @@ int BenchDetectors(const BenchDetectorsOptions& options, std::ostream& out, std:
     render::Renderer renderer(camera, w.world);
     const std::size_t before = set.pairs.size();
     db::RenderPairs(renderer, w.name, p, noise, set);
-    info.worlds.push_back(w.name + ": " + w.world->Describe() + "; reference view over (" +
-                          db::Fixed(p.centre_x_m, 1) + ", " + db::Fixed(p.centre_y_m, 1) + ") m at " +
-                          db::Fixed(p.altitude_m, 0) + " m, north-up; " + std::to_string(set.pairs.size() - before) +
-                          " pairs");
+    info.worlds.push_back(w.name + ": " + w.world->Describe() + "; reference view over (" + db::Fixed(p.centre_x_m, 1) +
+                          ", " + db::Fixed(p.centre_y_m, 1) + ") m at " + db::Fixed(p.altitude_m, 0) +
+                          " m, north-up; " + std::to_string(set.pairs.size() - before) + " pairs");
     if (!options.quiet) out << "rendered " << (set.pairs.size() - before) << " pairs over " << w.name << "\n";
   }
   if (!options.pair.empty()) {
-    db::AddExternalPair(ext_a, ext_b, ext_H, std::filesystem::path(options.pair[0]).filename().string() + " -> " +
-                                                 std::filesystem::path(options.pair[1]).filename().string(),
+    db::AddExternalPair(ext_a, ext_b, ext_H,
+                        std::filesystem::path(options.pair[0]).filename().string() + " -> " +
+                            std::filesystem::path(options.pair[1]).filename().string(),
                         set);
     info.worlds.push_back("external: " + options.pair[0] + " -> " + options.pair[1] + " with " + options.homography);
     if (worlds.empty()) info.frame_size = ext_a.size();
@@ -219,8 +218,8 @@ int BenchDetectors(const BenchDetectorsOptions& options, std::ostream& out, std:
                        db::PlotMetric::kRepeatability, "rotation, deg");
   db::PlotAgainstLevel((dir / "repeatability_vs_scale.png").string(), set, results, "scale",
                        db::PlotMetric::kRepeatability, "altitude factor");
-  db::PlotAgainstLevel((dir / "tracked_vs_rotation.png").string(), set, results, "rotation",
-                       db::PlotMetric::kTracked, "rotation, deg");
+  db::PlotAgainstLevel((dir / "tracked_vs_rotation.png").string(), set, results, "rotation", db::PlotMetric::kTracked,
+                       "rotation, deg");
   db::PlotTimeVsKeypoints((dir / "time_vs_keypoints.png").string(), rows);
   nlohmann::json summary = db::SummaryJson(set, results, rows, info);
   summary["notes"] = notes;
@@ -229,9 +228,11 @@ int BenchDetectors(const BenchDetectorsOptions& options, std::ostream& out, std:
   if (!js) throw std::runtime_error((dir / "summary.json").string() + ": cannot write");
 
   if (!options.quiet) {
-    out << "\n" << std::left << std::setw(8) << "detector" << std::right << std::setw(10) << "keypoints"
-        << std::setw(10) << "tracked%" << std::setw(10) << "drift px" << std::setw(10) << "CPU ms" << std::setw(8)
-        << "rep%" << std::setw(8) << "MS%" << std::setw(8) << "H@3px" << "\n";
+    out << "\n"
+        << std::left << std::setw(8) << "detector" << std::right << std::setw(10) << "keypoints" << std::setw(10)
+        << "tracked%" << std::setw(10) << "drift px" << std::setw(10) << "CPU ms" << std::setw(8) << "rep%"
+        << std::setw(8) << "MS%" << std::setw(8) << "H@3px"
+        << "\n";
     for (const db::TableRow& r : rows) {
       if (r.world != "all" || r.family != "all") continue;
       out << std::left << std::setw(8) << r.detector << std::right;
@@ -239,8 +240,8 @@ int BenchDetectors(const BenchDetectorsOptions& options, std::ostream& out, std:
         out << "  " << r.note << "\n";
         continue;
       }
-      out << std::setw(10) << db::Fixed(r.keypoints, 0) << std::setw(10) << db::Fixed(r.tracked_pct, 2)
-          << std::setw(10) << db::Fixed(r.drift_px, 3) << std::setw(10) << db::Fixed(r.cpu_ms, 1) << std::setw(8)
+      out << std::setw(10) << db::Fixed(r.keypoints, 0) << std::setw(10) << db::Fixed(r.tracked_pct, 2) << std::setw(10)
+          << db::Fixed(r.drift_px, 3) << std::setw(10) << db::Fixed(r.cpu_ms, 1) << std::setw(8)
           << db::Fixed(r.repeatability_pct, 1) << std::setw(8) << db::Fixed(r.matching_score_pct, 1) << std::setw(8)
           << db::Fixed(r.h_acc_3px_pct, 0) << "\n";
     }

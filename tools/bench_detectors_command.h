@@ -25,7 +25,7 @@ struct BenchDetectorsOptions {
   double altitude_m = 300.0;      // the reference view's height, m
   std::uint64_t seed = 1;         // the sensor-noise stream
   bool quiet = false;
-  std::string command_line;       // recorded in the reports; built from the options when empty
+  std::string command_line;  // recorded in the reports; built from the options when empty
 };
 
 // 0 on success; 2 for bad input (unknown detector or family, missing file, bad H, world

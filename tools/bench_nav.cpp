@@ -12,9 +12,9 @@
 #include "nav/mapping/grid_map.h"
 #include "nav/vision/vision_frontend.h"
 #include "physics/truth.h"
+#include "rig/base/rng.h"
 #include "rig/camera_task.h"
 #include "rig/config/scenario_config.h"
-#include "rig/base/rng.h"
 
 namespace boomerang::tools {
 
@@ -51,8 +51,8 @@ nlohmann::json RunBenchNav(const BenchNavOptions& o) {
 
   // The route's first leg at the take-off height, one frame per 10 Hz step at cruise.
   const Eigen::Vector2d home = s.home.position_m;
-  const Eigen::Vector2d leg = s.nav.mission.route.empty() ? Eigen::Vector2d(1, 0)
-                                                          : Eigen::Vector2d(s.nav.mission.route[0].p_W.head<2>());
+  const Eigen::Vector2d leg =
+      s.nav.mission.route.empty() ? Eigen::Vector2d(1, 0) : Eigen::Vector2d(s.nav.mission.route[0].p_W.head<2>());
   const Eigen::Vector2d dir = leg.norm() > 0 ? leg.normalized() : Eigen::Vector2d(1, 0);
   const double height = s.nav.mission.takeoff_height_m;
   const double step_m = s.nav.gains.autopilot.max_speed_mps / 10.0;
@@ -144,7 +144,9 @@ nlohmann::json RunBenchNav(const BenchNavOptions& o) {
       }
     }
   }
-  auto stage = [](const std::vector<double>& v) { return nlohmann::json{{"median_ms", Median(v)}, {"mean_ms", Mean(v)}}; };
+  auto stage = [](const std::vector<double>& v) {
+    return nlohmann::json{{"median_ms", Median(v)}, {"mean_ms", Mean(v)}};
+  };
   nlohmann::json j;
   j["benchmark"] = "nav";
   j["scenario"] = o.scenario;

@@ -6,8 +6,8 @@ namespace boomerang::tools {
 
 struct BenchNavOptions {
   std::string scenario = "data/scenarios/return_home_autzen.yaml";  // camera, world and nav params
-  int frames = 150;   // frames per pass along the route
-  int repeats = 3;    // timed passes; the median frame time of each stage counts
+  int frames = 150;                                                 // frames per pass along the route
+  int repeats = 3;  // timed passes; the median frame time of each stage counts
 };
 
 // `boomerang bench nav`: the per-frame time of each stage of the nav's vision pipeline

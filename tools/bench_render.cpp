@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <ctime>
 #include <cmath>
+#include <ctime>
 #include <filesystem>
 #include <functional>
 #include <vector>
@@ -66,8 +66,11 @@ struct Timing {
     std::vector<double> c = round_cpu_ms;
     std::sort(c.begin(), c.end());
     const double median = s[s.size() / 2];
-    return {{"ms_per_frame", median},     {"fps", 1000.0 / median}, {"best_round_ms", s.front()},
-            {"cpu_ms_per_frame", c[c.size() / 2]}, {"rounds_ms", round_ms}};
+    return {{"ms_per_frame", median},
+            {"fps", 1000.0 / median},
+            {"best_round_ms", s.front()},
+            {"cpu_ms_per_frame", c[c.size() / 2]},
+            {"rounds_ms", round_ms}};
   }
   double median() const {
     std::vector<double> s = round_ms;
@@ -144,23 +147,24 @@ nlohmann::json RunBenchRender(const BenchRenderOptions& options) {
     for (const double altitude : options.sweep_altitudes_m) {
       Timing sr, sq;
       measure(altitude, std::max(1, options.frames / 2), sr, sq);
-      sweep.push_back({{"altitude_m", altitude},
-                       {"fps", 1000.0 / sr.median()},
-                       {"baseline_fps", 1000.0 / sq.median()},
-                       {"ratio", sr.median() / sq.median()},
-                       {"cpu_ratio", sr.Json()["cpu_ms_per_frame"].get<double>() / sq.Json()["cpu_ms_per_frame"].get<double>()}});
+      sweep.push_back(
+          {{"altitude_m", altitude},
+           {"fps", 1000.0 / sr.median()},
+           {"baseline_fps", 1000.0 / sq.median()},
+           {"ratio", sr.median() / sq.median()},
+           {"cpu_ratio", sr.Json()["cpu_ms_per_frame"].get<double>() / sq.Json()["cpu_ms_per_frame"].get<double>()}});
     }
-    result["orthophoto"] = {{"available", true},
-                            {"world", ortho->Describe()},
-                            {"distortion", true},
-                            {"renderer", tr.Json()},
-                            {"baseline_bare_quad", tq.Json()},
-                            {"ratio", ratio},
-                            {"cpu_ratio", tr.Json()["cpu_ms_per_frame"].get<double>() /
-                                              tq.Json()["cpu_ms_per_frame"].get<double>()},
-                            {"targets", {{"fps_min", 350.0}, {"ratio_max", 1.3}}},
-                            {"meets_targets", 1000.0 / tr.median() >= 350.0 && ratio <= 1.3},
-                            {"by_altitude", sweep}};
+    result["orthophoto"] = {
+        {"available", true},
+        {"world", ortho->Describe()},
+        {"distortion", true},
+        {"renderer", tr.Json()},
+        {"baseline_bare_quad", tq.Json()},
+        {"ratio", ratio},
+        {"cpu_ratio", tr.Json()["cpu_ms_per_frame"].get<double>() / tq.Json()["cpu_ms_per_frame"].get<double>()},
+        {"targets", {{"fps_min", 350.0}, {"ratio_max", 1.3}}},
+        {"meets_targets", 1000.0 / tr.median() >= 350.0 && ratio <= 1.3},
+        {"by_altitude", sweep}};
   }
 
   if (!options.generated_world.empty()) {

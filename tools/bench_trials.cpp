@@ -57,8 +57,8 @@ nlohmann::ordered_json RunBenchTrials(const BenchTrialsOptions& o) {
   std::string tmpl = (fs::temp_directory_path() / "boomerang-bench-trials-XXXXXX").string();
   if (mkdtemp(tmpl.data()) == nullptr) throw std::runtime_error("bench trials: cannot create a temporary folder");
   const fs::path tmp = tmpl;
-  const std::vector<std::string> common = {"trials", o.scenario, "-n", std::to_string(o.trials), "--seed",
-                                           std::to_string(o.seed), "--quiet"};
+  const std::vector<std::string> common = {
+      "trials", o.scenario, "-n", std::to_string(o.trials), "--seed", std::to_string(o.seed), "--quiet"};
 
   // Each measurement: `trials` processes started together, timed until the last ends.
   struct Case {
@@ -74,7 +74,8 @@ nlohmann::ordered_json RunBenchTrials(const BenchTrialsOptions& o) {
       {"1_job", {with({"--jobs", "1", "--out", (tmp / "j1").string()})}},
       {"2_jobs", {with({"--jobs", "2", "--out", (tmp / "j2").string()})}},
       {"2_processes",
-       {with({"--shard", "1/2", "--out", (tmp / "p1").string()}), with({"--shard", "2/2", "--out", (tmp / "p2").string()})}},
+       {with({"--shard", "1/2", "--out", (tmp / "p1").string()}),
+        with({"--shard", "2/2", "--out", (tmp / "p2").string()})}},
   };
   nlohmann::ordered_json out;
   out["benchmark"] = "trials";
@@ -89,8 +90,8 @@ nlohmann::ordered_json RunBenchTrials(const BenchTrialsOptions& o) {
     for (pid_t pid : pids) Wait(pid);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     rate.push_back(3600.0 * o.trials / wall);
-    out["runs"].push_back({{"case", c.name}, {"processes", c.processes.size()}, {"wall_s", wall},
-                           {"trials_per_hour", rate.back()}});
+    out["runs"].push_back(
+        {{"case", c.name}, {"processes", c.processes.size()}, {"wall_s", wall}, {"trials_per_hour", rate.back()}});
   }
   trials::MergeTrials({(tmp / "p1").string(), (tmp / "p2").string()}, (tmp / "pm").string());
   out["trials_per_hour_1_job"] = rate[0];
@@ -100,7 +101,8 @@ nlohmann::ordered_json RunBenchTrials(const BenchTrialsOptions& o) {
   out["trials_per_hour_2_processes"] = rate[2];
   out["scaling_efficiency_2_processes"] = rate[2] / (2.0 * rate[0]);
   const std::string r1 = ReadFile(tmp / "j1/results.jsonl");
-  out["identical_results"] = !r1.empty() && r1 == ReadFile(tmp / "j2/results.jsonl") && r1 == ReadFile(tmp / "pm/results.jsonl");
+  out["identical_results"] =
+      !r1.empty() && r1 == ReadFile(tmp / "j2/results.jsonl") && r1 == ReadFile(tmp / "pm/results.jsonl");
   out["target"] = {{"scaling_efficiency_min", 0.9}};
   fs::remove_all(tmp);
   return out;

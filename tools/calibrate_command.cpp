@@ -1,10 +1,10 @@
 #include "tools/calibrate_command.h"
 
+#include <glob.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <glob.h>
 #include <iostream>
 #include <memory>
 #include <opencv2/imgcodecs.hpp>
@@ -14,9 +14,9 @@
 #include "nav/vision/calibration.h"
 #include "nav/vision/camera_file.h"
 #include "nav/vision/chessboard.h"
-#include "tools/calibration/calibration_target.h"
 #include "rig/base/bad_input.h"
 #include "rig/config/render_config.h"
+#include "tools/calibration/calibration_target.h"
 #include "tools/exit_codes.h"
 
 namespace boomerang::tools {
@@ -35,7 +35,8 @@ void ParseBoard(const std::string& text, nav::ChessboardParams& board) {
   if (cols < 2 || rows < 2 || cols > 64 || rows > 64) {
     throw BadInput("--board: '" + text + "' is not COLSxROWS (inner corners, each in [2, 64], e.g. 9x6)");
   }
-  if (cols == rows) throw BadInput("--board: " + text + ": use a board with cols != rows (its orientation must be unique)");
+  if (cols == rows)
+    throw BadInput("--board: " + text + ": use a board with cols != rows (its orientation must be unique)");
   board.cols = cols;
   board.rows = rows;
 }
@@ -87,11 +88,10 @@ void AddView(const cv::Mat& image, const std::string& name, const nav::Chessboar
 void PrintResult(const nav::CalibrationResult& r, std::ostream& out) {
   const nav::CameraIntrinsics& in = r.intrinsics;
   out << "RMS reprojection error: " << Fmt("%.4f", r.rms_px) << " px\n";
-  out << "intrinsics: fx " << Fmt("%.4f", in.fx()) << "  fy " << Fmt("%.4f", in.fy()) << "  cx "
-      << Fmt("%.4f", in.cx()) << "  cy " << Fmt("%.4f", in.cy()) << " px\n";
-  out << "distortion: k1 " << Fmt("%.6f", in.k1()) << "  k2 " << Fmt("%.6f", in.k2()) << "  p1 "
-      << Fmt("%.6f", in.p1()) << "  p2 " << Fmt("%.6f", in.p2()) << "  k3 " << Fmt("%.6f", in.k3())
-      << (r.k3_fixed ? " (held)" : "") << "\n";
+  out << "intrinsics: fx " << Fmt("%.4f", in.fx()) << "  fy " << Fmt("%.4f", in.fy()) << "  cx " << Fmt("%.4f", in.cx())
+      << "  cy " << Fmt("%.4f", in.cy()) << " px\n";
+  out << "distortion: k1 " << Fmt("%.6f", in.k1()) << "  k2 " << Fmt("%.6f", in.k2()) << "  p1 " << Fmt("%.6f", in.p1())
+      << "  p2 " << Fmt("%.6f", in.p2()) << "  k3 " << Fmt("%.6f", in.k3()) << (r.k3_fixed ? " (held)" : "") << "\n";
   out << "1-sigma:    fx " << Fmt("%.3f", r.std_dev[0]) << "  fy " << Fmt("%.3f", r.std_dev[1]) << "  cx "
       << Fmt("%.3f", r.std_dev[2]) << "  cy " << Fmt("%.3f", r.std_dev[3]) << " px, k1 " << Fmt("%.6f", r.std_dev[4])
       << "\n";
@@ -111,10 +111,9 @@ void PrintTruthError(const nav::CameraIntrinsics& c, const render::CameraModel& 
   out << "vs true camera: fx " << Fmt("%+.4f", 100.0 * (c.fx() - truth.fx()) / truth.fx()) << " %  fy "
       << Fmt("%+.4f", 100.0 * (c.fy() - truth.fy()) / truth.fy()) << " %  cx " << Fmt("%+.4f", c.cx() - truth.cx())
       << " px  cy " << Fmt("%+.4f", c.cy() - truth.cy()) << " px  k1 "
-      << (k1 != 0.0 ? Fmt("%+.4f", 100.0 * (c.k1() - k1) / std::abs(k1)) + " %" : Fmt("%+.6f", c.k1() - k1))
-      << "  (k2 " << Fmt("%+.5f", c.k2() - truth.distortion().k2) << ", p1 "
-      << Fmt("%+.6f", c.p1() - truth.distortion().p1) << ", p2 " << Fmt("%+.6f", c.p2() - truth.distortion().p2)
-      << " absolute)\n";
+      << (k1 != 0.0 ? Fmt("%+.4f", 100.0 * (c.k1() - k1) / std::abs(k1)) + " %" : Fmt("%+.6f", c.k1() - k1)) << "  (k2 "
+      << Fmt("%+.5f", c.k2() - truth.distortion().k2) << ", p1 " << Fmt("%+.6f", c.p1() - truth.distortion().p1)
+      << ", p2 " << Fmt("%+.6f", c.p2() - truth.distortion().p2) << " absolute)\n";
   out << "true camera:    fx " << Fmt("%.4f", truth.fx()) << "  fy " << Fmt("%.4f", truth.fy()) << "  cx "
       << Fmt("%.4f", truth.cx()) << "  cy " << Fmt("%.4f", truth.cy()) << "  k1 " << Fmt("%.6f", k1) << "  k2 "
       << Fmt("%.6f", truth.distortion().k2) << "  p1 " << Fmt("%.6f", truth.distortion().p1) << "  p2 "

@@ -13,13 +13,13 @@
 namespace boomerang::tools {
 
 struct CalibrateOptions {
-  std::string synthetic;     // camera YAML of the true camera (exclusive with images)
-  std::string images;        // glob of photographs
-  std::string board = "9x6"; // inner corners, COLSxROWS
-  double square_m = 0.025;   // side of one printed square, m (> 0)
-  bool free_k3 = false;      // estimate k3 too (default: held at 0)
-  std::string out;           // OUT.yaml
-  std::string save_frames;   // --synthetic: also write the rendered views as PNGs here (optional)
+  std::string synthetic;      // camera YAML of the true camera (exclusive with images)
+  std::string images;         // glob of photographs
+  std::string board = "9x6";  // inner corners, COLSxROWS
+  double square_m = 0.025;    // side of one printed square, m (> 0)
+  bool free_k3 = false;       // estimate k3 too (default: held at 0)
+  std::string out;            // OUT.yaml
+  std::string save_frames;    // --synthetic: also write the rendered views as PNGs here (optional)
 };
 
 // 0 on success; 2 for bad input (no chessboard in any image, no image matching the glob,

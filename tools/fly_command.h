@@ -12,7 +12,7 @@ struct FlyOptions {
   std::optional<std::uint64_t> seed;
   std::vector<std::string> overrides;
   bool quiet = false;
-  bool video = false;  // write DIR/camera.mp4 (or .avi)
+  bool video = false;   // write DIR/camera.mp4 (or .avi)
   std::string map_in;   // start the nav with this ground map (GridMap file)
   std::string map_out;  // save the nav's ground map here at the end
 };

@@ -12,13 +12,13 @@
 #include "tools/exit_codes.h"
 #if BOOMERANG_WITH_EGL
 #include "render/data_path.h"
-#include "tools/bench_detectors_command.h"
 #include "tools/bench_closed_loop.h"
+#include "tools/bench_detectors_command.h"
 #include "tools/bench_nav.h"
 #include "tools/bench_render.h"
+#include "tools/bench_trials.h"
 #include "tools/calibrate_command.h"
 #include "tools/render_command.h"
-#include "tools/bench_trials.h"
 #include "tools/trials_command.h"
 #endif
 #include "tools/fly_command.h"
@@ -37,7 +37,8 @@ std::string MainScenario() {
     have_autzen = have_autzen || fs::exists(fs::path(dir) / "ground/autzen/autzen.jpg");
   }
 #endif
-  if (have_autzen && fs::exists("data/scenarios/return_home_autzen.yaml")) return "data/scenarios/return_home_autzen.yaml";
+  if (have_autzen && fs::exists("data/scenarios/return_home_autzen.yaml"))
+    return "data/scenarios/return_home_autzen.yaml";
   if (fs::exists("data/scenarios/return_home_generated.yaml")) return "data/scenarios/return_home_generated.yaml";
   return "data/scenarios/jammer_loiter.yaml";
 }
@@ -55,7 +56,8 @@ int main(int argc, char** argv) {
     const bool known = which == "physics" || which == "render" || which == "nav" || which == "closed-loop" ||
                        which == "trials" || which[0] == '-';
     if (!known) {
-      std::fprintf(stderr, "error: no benchmark '%s' (have: physics, render, nav, closed-loop, trials)\n", which.c_str());
+      std::fprintf(stderr, "error: no benchmark '%s' (have: physics, render, nav, closed-loop, trials)\n",
+                   which.c_str());
       return boomerang::tools::kExitBadInput;
     }
   }
@@ -76,14 +78,17 @@ int main(int argc, char** argv) {
   CLI::App* bench = app.add_subcommand("bench", "benchmarks (print JSON)");
   bench->require_subcommand(1);
   boomerang::tools::BenchPhysicsOptions bench_physics;
-  CLI::App* bench_physics_cmd = bench->add_subcommand("physics", "real-time factor of physics+sensors+control vs bare Bullet");
-  bench_physics_cmd->add_option("--scenario", bench_physics.scenario, "scenario to fly (default data/scenarios/hover.yaml)");
+  CLI::App* bench_physics_cmd =
+      bench->add_subcommand("physics", "real-time factor of physics+sensors+control vs bare Bullet");
+  bench_physics_cmd->add_option("--scenario", bench_physics.scenario,
+                                "scenario to fly (default data/scenarios/hover.yaml)");
   bench_physics_cmd->add_option("--seconds", bench_physics.sim_seconds, "simulated seconds per measurement");
   bench_physics_cmd->add_option("--repeats", bench_physics.repeats, "measurements; the best is reported");
 
 #if BOOMERANG_WITH_EGL
   boomerang::tools::BenchRenderOptions bench_render;
-  CLI::App* bench_render_cmd = bench->add_subcommand("render", "renderer frames/s vs a bare textured quad, with read-back");
+  CLI::App* bench_render_cmd =
+      bench->add_subcommand("render", "renderer frames/s vs a bare textured quad, with read-back");
   bench_render_cmd->add_option("--frames", bench_render.frames, "timed frames per round and case");
   bench_render_cmd->add_option("--rounds", bench_render.rounds, "rounds (the median counts)");
   bench_render_cmd->add_option("--altitude", bench_render.altitude_m, "height over the ground, m");
@@ -96,8 +101,8 @@ int main(int argc, char** argv) {
   bench_nav_cmd->add_option("--repeats", bench_nav.repeats, "timed passes over the frames");
 
   boomerang::tools::BenchClosedLoopOptions bench_loop;
-  CLI::App* bench_loop_cmd =
-      bench->add_subcommand("closed-loop", "real-time factor of the return-home mission vs bare Bullet + bare render + ORB");
+  CLI::App* bench_loop_cmd = bench->add_subcommand(
+      "closed-loop", "real-time factor of the return-home mission vs bare Bullet + bare render + ORB");
   bench_loop_cmd->add_option("--scenario", bench_loop.scenario, "return-home scenario over an orthophoto");
   bench_loop_cmd->add_option("--rates", bench_loop.camera_rates_hz, "camera rates, Hz (default 10 20)");
   bench_loop_cmd->add_option("--seed", bench_loop.seed, "trial seed");
@@ -110,8 +115,10 @@ int main(int argc, char** argv) {
   bench_trials_cmd->add_option("--seed", bench_trials.seed, "run seed");
 
   boomerang::tools::TrialsOptions trials;
-  CLI::App* trials_cmd = app.add_subcommand("trials", "Monte Carlo return-home trials: results.jsonl, summary.json, report.png");
-  trials_cmd->add_option("scenario", trials.scenario, "scenario YAML (its trials: section says what varies)")->required();
+  CLI::App* trials_cmd =
+      app.add_subcommand("trials", "Monte Carlo return-home trials: results.jsonl, summary.json, report.png");
+  trials_cmd->add_option("scenario", trials.scenario, "scenario YAML (its trials: section says what varies)")
+      ->required();
   trials_cmd->add_option("-n", trials.n, "number of trials")->required();
   trials_cmd->add_option("--jobs", trials.jobs, "trials at a time, in threads (default 1)");
   trials_cmd->add_option("--seed", trials.seed, "run seed: trial i's seed follows from (seed, i) only (default 1)");
@@ -136,22 +143,27 @@ int main(int argc, char** argv) {
   render_cmd->add_option("--out", render.out, "output image (PNG)")->required();
 
   boomerang::tools::CalibrateOptions calibrate;
-  CLI::App* calibrate_cmd = app.add_subcommand("calibrate", "chessboard camera calibration (synthetic views or photographs)");
+  CLI::App* calibrate_cmd =
+      app.add_subcommand("calibrate", "chessboard camera calibration (synthetic views or photographs)");
   calibrate_cmd->add_option("--synthetic", calibrate.synthetic, "camera YAML: render the chessboard views with it");
   calibrate_cmd->add_option("--images", calibrate.images, "'GLOB' of photographs of a printed chessboard");
   calibrate_cmd->add_option("--board", calibrate.board, "inner corners, COLSxROWS (default 9x6)");
   calibrate_cmd->add_option("--square", calibrate.square_m, "square size, m");
-  calibrate_cmd->add_option("--out", calibrate.out, "camera file to write (OpenCV YAML; ROS camera_info beside it)")->required();
+  calibrate_cmd->add_option("--out", calibrate.out, "camera file to write (OpenCV YAML; ROS camera_info beside it)")
+      ->required();
   calibrate_cmd->add_flag("--free-k3", calibrate.free_k3, "estimate k3 too (held at 0 otherwise)");
   calibrate_cmd->add_option("--save-frames", calibrate.save_frames, "write the synthetic views as PNGs here");
 
   boomerang::tools::BenchDetectorsOptions bench_det;
-  CLI::App* bench_det_cmd = app.add_subcommand("bench-detectors", "feature-detector benchmark: the paper's Table 4 and more");
-  bench_det_cmd->add_option("--world", bench_det.worlds, "world (repeatable; default: autzen when found, and generated)");
+  CLI::App* bench_det_cmd =
+      app.add_subcommand("bench-detectors", "feature-detector benchmark: the paper's Table 4 and more");
+  bench_det_cmd->add_option("--world", bench_det.worlds,
+                            "world (repeatable; default: autzen when found, and generated)");
   bench_det_cmd->add_option("--detectors", bench_det.detectors, "comma-separated detectors, or all (default)");
   bench_det_cmd->add_option("--out", bench_det.out, "output folder (default out/detectors)");
   bench_det_cmd->add_option("--pair", bench_det.pair, "an external pair: A.png B.png")->expected(2);
-  bench_det_cmd->add_option("--homography", bench_det.homography, "H from A to B (OpenCV XML/YAML or Oxford 3-row text)");
+  bench_det_cmd->add_option("--homography", bench_det.homography,
+                            "H from A to B (OpenCV XML/YAML or Oxford 3-row text)");
   bench_det_cmd->add_option("--families", bench_det.families, "comma-separated families (default all)");
   bench_det_cmd->add_flag("--quick", bench_det.quick, "two levels per family");
   bench_det_cmd->add_option("--repeats", bench_det.repeats, "timed detect() calls per frame (default 1)");
@@ -161,8 +173,8 @@ int main(int argc, char** argv) {
   CLI::App* main_scenario = app.add_subcommand("main-scenario", "print the scenario the README's main command flies");
 
   boomerang::tools::ParamsOptions params;
-  CLI::App* params_cmd =
-      app.add_subcommand("params", "the scenario keys with unit, range and default (docs/parameters.md), or a scenario's values");
+  CLI::App* params_cmd = app.add_subcommand(
+      "params", "the scenario keys with unit, range and default (docs/parameters.md), or a scenario's values");
   params_cmd->add_option("scenario", params.scenario, "scenario YAML: print the value of every key it resolves to");
   params_cmd->add_option("--set", params.overrides, "override a scenario key: dotted.key=value (repeatable)");
 
@@ -174,37 +186,39 @@ int main(int argc, char** argv) {
   }
 
   // The one place errors become exit codes (tools/exit_codes.h).
-  return boomerang::tools::RunReportingErrors([&]() -> int {
-    if (fly_cmd->parsed()) return boomerang::tools::RunFly(fly);
-    if (bench_physics_cmd->parsed()) return boomerang::tools::RunBenchPhysics(bench_physics);
+  return boomerang::tools::RunReportingErrors(
+      [&]() -> int {
+        if (fly_cmd->parsed()) return boomerang::tools::RunFly(fly);
+        if (bench_physics_cmd->parsed()) return boomerang::tools::RunBenchPhysics(bench_physics);
 #if BOOMERANG_WITH_EGL
-    if (bench_render_cmd->parsed()) {
-      std::printf("%s\n", boomerang::tools::RunBenchRender(bench_render).dump(2).c_str());
-      return 0;
-    }
-    if (bench_nav_cmd->parsed()) {
-      std::printf("%s\n", boomerang::tools::RunBenchNav(bench_nav).dump(2).c_str());
-      return 0;
-    }
-    if (bench_loop_cmd->parsed()) {
-      std::printf("%s\n", boomerang::tools::RunBenchClosedLoop(bench_loop).dump(2).c_str());
-      return 0;
-    }
-    if (bench_trials_cmd->parsed()) {
-      std::printf("%s\n", boomerang::tools::RunBenchTrials(bench_trials).dump(2).c_str());
-      return 0;
-    }
-    if (trials_cmd->parsed()) return boomerang::tools::RunTrialsCommand(trials, argv[0]);
-    if (merge_cmd->parsed()) return boomerang::tools::RunTrialsMerge(merge_dirs, merge_out);
-    if (render_cmd->parsed()) return boomerang::tools::RunRenderCommand(render);
-    if (calibrate_cmd->parsed()) return boomerang::tools::RunCalibrate(calibrate);
-    if (bench_det_cmd->parsed()) return boomerang::tools::RunBenchDetectors(bench_det);
+        if (bench_render_cmd->parsed()) {
+          std::printf("%s\n", boomerang::tools::RunBenchRender(bench_render).dump(2).c_str());
+          return 0;
+        }
+        if (bench_nav_cmd->parsed()) {
+          std::printf("%s\n", boomerang::tools::RunBenchNav(bench_nav).dump(2).c_str());
+          return 0;
+        }
+        if (bench_loop_cmd->parsed()) {
+          std::printf("%s\n", boomerang::tools::RunBenchClosedLoop(bench_loop).dump(2).c_str());
+          return 0;
+        }
+        if (bench_trials_cmd->parsed()) {
+          std::printf("%s\n", boomerang::tools::RunBenchTrials(bench_trials).dump(2).c_str());
+          return 0;
+        }
+        if (trials_cmd->parsed()) return boomerang::tools::RunTrialsCommand(trials, argv[0]);
+        if (merge_cmd->parsed()) return boomerang::tools::RunTrialsMerge(merge_dirs, merge_out);
+        if (render_cmd->parsed()) return boomerang::tools::RunRenderCommand(render);
+        if (calibrate_cmd->parsed()) return boomerang::tools::RunCalibrate(calibrate);
+        if (bench_det_cmd->parsed()) return boomerang::tools::RunBenchDetectors(bench_det);
 #endif
-    if (params_cmd->parsed()) return boomerang::tools::RunParams(params, std::cout);
-    if (main_scenario->parsed()) {
-      std::printf("%s\n", MainScenario().c_str());
-      return 0;
-    }
-    return boomerang::tools::kExitFailure;  // CLI11 made sure some command was given
-  }, std::cerr);
+        if (params_cmd->parsed()) return boomerang::tools::RunParams(params, std::cout);
+        if (main_scenario->parsed()) {
+          std::printf("%s\n", MainScenario().c_str());
+          return 0;
+        }
+        return boomerang::tools::kExitFailure;  // CLI11 made sure some command was given
+      },
+      std::cerr);
 }

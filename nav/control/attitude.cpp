@@ -44,8 +44,6 @@ double WrapAngle(double a) {
   return w;
 }
 
-double CosTilt(const Eigen::Quaterniond& q_WB) {
-  return q_WB.normalized().toRotationMatrix()(2, 2);
-}
+double CosTilt(const Eigen::Quaterniond& q_WB) { return q_WB.normalized().toRotationMatrix()(2, 2); }
 
 }  // namespace boomerang::nav

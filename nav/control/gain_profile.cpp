@@ -64,17 +64,17 @@ GainProfile PaperGains() {
   // on the accumulator: a height-setpoint step makes the per-step D terms kick +,-,+ and
   // those only cancel if the accumulator keeps them all (the motors clamp the power).
   s.height_accel.incremental = true;
-  s.collective_output_scale = 0.02;  // power per unit: one-step loop gain ~0.55 on our airframe
-  s.angle_scale = kDegPerRad;                 // Unity's eulerAngles: degrees
-  s.rate_scale = kDegPerRad / kPaperRateHz;   // degrees per FixedUpdate step
-  s.height_scale = 1.0;                       // Unity units are metres
-  s.speed_scale = 1.0;                        // m/s
-  s.accel_scale = 1.0;                        // m/s^2
+  s.collective_output_scale = 0.02;          // power per unit: one-step loop gain ~0.55 on our airframe
+  s.angle_scale = kDegPerRad;                // Unity's eulerAngles: degrees
+  s.rate_scale = kDegPerRad / kPaperRateHz;  // degrees per FixedUpdate step
+  s.height_scale = 1.0;                      // Unity units are metres
+  s.speed_scale = 1.0;                       // m/s
+  s.accel_scale = 1.0;                       // m/s^2
   s.height_accel_feedforward = 0.0;
   s.attitude_output_scale = 0.01;  // power per unit ("percent"): one-step D-loop gain ~1.1 roll, ~0.8 yaw
   s.max_tilt_rad = 0.6;
-  s.tilt_compensation = false;                // not in the paper
-  s.mixer.mode = MixerMode::kAdditive;        // "added or subtracted to each motor"
+  s.tilt_compensation = false;          // not in the paper
+  s.mixer.mode = MixerMode::kAdditive;  // "added or subtracted to each motor"
 
   PtpAutopilotParams& a = g.autopilot;
   // Table 2, verbatim: "X" is east, "Z" is north.
@@ -127,8 +127,8 @@ GainProfile TunedGains() {
   s.pitch_rate = s.roll_rate;
   s.yaw_angle = SiPid(2.5, 0.0, 0.0, 1.5);
   s.yaw_rate = SiPid(0.15, 0.05, 0.0, 0.2, 0.05);
-  s.height_position = SiPid(1.2, 0.0, 0.0, 3.0);   // m -> m/s, climb/sink capped at 3 m/s
-  s.height_speed = SiPid(4.0, 1.0, 0.0, 6.0, 3.0); // m/s -> m/s^2; the I term trims hover power
+  s.height_position = SiPid(1.2, 0.0, 0.0, 3.0);    // m -> m/s, climb/sink capped at 3 m/s
+  s.height_speed = SiPid(4.0, 1.0, 0.0, 6.0, 3.0);  // m/s -> m/s^2; the I term trims hover power
   // The estimated acceleration is noisy and lags the thrust: the acceleration layer is a
   // pure feed-forward of its setpoint (gains zero, kept so a YAML can add feedback).
   s.height_accel = SiPid(0.0, 0.0, 0.0, 6.0);
@@ -142,9 +142,9 @@ GainProfile TunedGains() {
 
   PtpAutopilotParams& a = g.autopilot;
   a.rate_hz = 100.0;
-  a.x_position = SiPid(0.6, 0.0, 0.0);           // m -> m/s (max_speed_mps caps it)
-  a.x_speed = SiPid(2.0, 0.3, 0.0, kInf, 1.5);    // m/s -> m/s^2 (the tilt limit caps it); I: wind
-  a.x_accel = SiPid(0.0, 0.0, 0.0);               // feed-forward only, as for height
+  a.x_position = SiPid(0.6, 0.0, 0.0);          // m -> m/s (max_speed_mps caps it)
+  a.x_speed = SiPid(2.0, 0.3, 0.0, kInf, 1.5);  // m/s -> m/s^2 (the tilt limit caps it); I: wind
+  a.x_accel = SiPid(0.0, 0.0, 0.0);             // feed-forward only, as for height
   a.north_position = a.x_position;
   a.north_speed = a.x_speed;
   a.north_accel = a.x_accel;

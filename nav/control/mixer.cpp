@@ -14,8 +14,7 @@ constexpr int kN = msgs::kMotorCount;
 double Sign(double v) { return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0); }
 
 double MotorTorque(const MixerParams& p, double rpm) {
-  return p.torque_model == TorqueModel::kLinear ? p.torque_coefficient * rpm
-                                                : p.torque_coefficient * rpm * rpm;
+  return p.torque_model == TorqueModel::kLinear ? p.torque_coefficient * rpm : p.torque_coefficient * rpm * rpm;
 }
 
 }  // namespace
@@ -108,7 +107,8 @@ double Mixer::SolveYawLambda(const Vec4& d, double thrust, double tau_z, double 
   for (int it = 0; it < 200; ++it) {
     const double mid = 0.5 * (lo + hi);
     if (mid <= lo || mid >= hi) break;
-    if (yaw(mid) < tau_z) lo = mid; else hi = mid;
+    if (yaw(mid) < tau_z) lo = mid;
+    else hi = mid;
   }
   // Both ends bracket the root to one ulp: take the closer one.
   return std::abs(yaw(lo) - tau_z) <= std::abs(yaw(hi) - tau_z) ? lo : hi;
@@ -153,8 +153,7 @@ void Mixer::PowersOf(const Vec4& f, MotorPowers* power, double* yaw_torque) cons
   *yaw_torque = tz;
 }
 
-bool Mixer::MixUnsaturated(const BodyWrench& desired, const Vec4& d_rp, double lambda_start,
-                           WrenchMix* out) const {
+bool Mixer::MixUnsaturated(const BodyWrench& desired, const Vec4& d_rp, double lambda_start, WrenchMix* out) const {
   // Every motor this far inside 0..f_max: the priority solve's clamps and lambda bounds
   // (all computed to a few ulps) are then certainly inactive, so it would return the
   // same lambda and the commanded collective.

@@ -15,8 +15,8 @@
 #include <array>
 #include <numbers>
 
-#include "rig/base/msgs/control.h"
 #include "nav/control/mixer_params.h"
+#include "rig/base/msgs/control.h"
 
 namespace boomerang::nav {
 
@@ -90,12 +90,12 @@ class Mixer {
 
   MixerParams params_;
   double f_max_ = 0.0;
-  Vec4 a_;  // thrust per newton of collective, zero torque
-  Vec4 b_;  // thrust per N m of roll torque, zero collective/pitch
-  Vec4 c_;  // thrust per N m of pitch torque
-  Vec4 n_;  // the direction that changes only the yaw torque (sum of -spin_i n_i = 1)
+  Vec4 a_;             // thrust per newton of collective, zero torque
+  Vec4 b_;             // thrust per N m of roll torque, zero collective/pitch
+  Vec4 c_;             // thrust per N m of pitch torque
+  Vec4 n_;             // the direction that changes only the yaw torque (sum of -spin_i n_i = 1)
   Vec4 f_max_over_a_;  // f_max / a_i
-  Vec4 yaw_slope_;  // -spin_i kQ n_i / (2 kT): linear model, d(yaw)/d(lambda) = sum yaw_slope_i / rpm_i
+  Vec4 yaw_slope_;     // -spin_i kQ n_i / (2 kT): linear model, d(yaw)/d(lambda) = sum yaw_slope_i / rpm_i
   std::array<double, msgs::kMotorCount> roll_sign_{};
   std::array<double, msgs::kMotorCount> pitch_sign_{};
   std::array<double, msgs::kMotorCount> yaw_sign_{};

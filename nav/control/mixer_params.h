@@ -20,7 +20,8 @@ enum class TorqueModel {
   kQuadratic,  // Q = kQ2 * rpm^2
 };
 
-inline const EnumNames<MixerMode> kMixerModeNames = {{"additive", MixerMode::kAdditive}, {"wrench", MixerMode::kWrench}};
+inline const EnumNames<MixerMode> kMixerModeNames = {{"additive", MixerMode::kAdditive},
+                                                     {"wrench", MixerMode::kWrench}};
 
 using MotorPowers = std::array<double, msgs::kMotorCount>;
 
@@ -31,10 +32,8 @@ struct MixerParams {
   // Motor hub positions in body FLU, m (z is ignored: thrust is along z_B). Default:
   // 0.175 m arms on the diagonals (Phantom class).
   std::array<Eigen::Vector3d, msgs::kMotorCount> p_BM{
-      Eigen::Vector3d(kDefaultArmXY, -kDefaultArmXY, 0.0),
-      Eigen::Vector3d(-kDefaultArmXY, kDefaultArmXY, 0.0),
-      Eigen::Vector3d(kDefaultArmXY, kDefaultArmXY, 0.0),
-      Eigen::Vector3d(-kDefaultArmXY, -kDefaultArmXY, 0.0)};
+      Eigen::Vector3d(kDefaultArmXY, -kDefaultArmXY, 0.0), Eigen::Vector3d(-kDefaultArmXY, kDefaultArmXY, 0.0),
+      Eigen::Vector3d(kDefaultArmXY, kDefaultArmXY, 0.0), Eigen::Vector3d(-kDefaultArmXY, -kDefaultArmXY, 0.0)};
   // +1 CCW seen from above, -1 CW. Each entry must be +1 or -1.
   std::array<int, msgs::kMotorCount> spin{+1, +1, -1, -1};
   // The defaults are physics' Phantom-class airframe (data/airframes/phantom.yaml); the rig

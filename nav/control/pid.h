@@ -46,7 +46,7 @@ class Pid {
   double lpf_tau_s_ = 0.0;       // derivative filter time constant, s (0 = no filter)
   double lpf_dt_ = -1.0;         // the dt lpf_alpha_ belongs to
   double lpf_alpha_ = 0.0;       // dt / (dt + tau)
-  double integral_ = 0.0;  // sum(e) or sum(e dt), per integral_mode
+  double integral_ = 0.0;        // sum(e) or sum(e dt), per integral_mode
   double prev_x_ = 0.0;
   bool has_prev_ = false;
   bool hold_integral_ = false;

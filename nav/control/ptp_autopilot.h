@@ -7,10 +7,10 @@
 #include <Eigen/Core>
 
 #include "nav/control/pid.h"
+#include "nav/control/ptp_autopilot_params.h"
 #include "rig/base/msgs/control.h"
 #include "rig/base/msgs/estimate.h"
 #include "rig/base/msgs/time.h"
-#include "nav/control/ptp_autopilot_params.h"
 
 namespace boomerang::nav {
 

@@ -20,9 +20,9 @@ struct PtpAutopilotParams {
   PidParams north_position;  // north: as east
   PidParams north_speed;
   PidParams north_accel;
-  double rate_hz = 100.0;       // Update rate, Hz; dt = 1/rate_hz
-  double max_speed_mps = 8.0;   // cap on the horizontal speed setpoint's magnitude, m/s
-  double max_tilt_rad = 0.35;   // cap on the commanded tilt, rad (YAML: max_tilt_deg)
+  double rate_hz = 100.0;      // Update rate, Hz; dt = 1/rate_hz
+  double max_speed_mps = 8.0;  // cap on the horizontal speed setpoint's magnitude, m/s
+  double max_tilt_rad = 0.35;  // cap on the commanded tilt, rad (YAML: max_tilt_deg)
   PtpYawMode yaw_mode = PtpYawMode::kFixed;
   double yaw_rad = 0.0;         // yaw held in kFixed mode, rad (ENU: 0 = facing east)
   double position_scale = 1.0;  // position-loop input units per m

@@ -12,8 +12,8 @@
 namespace boomerang::nav {
 namespace {
 
-constexpr double kGravity = 9.80665;   // m/s^2, the thrust model's reference
-constexpr double kMinCosTilt = 0.5;    // tilt compensation stops growing past 60 deg
+constexpr double kGravity = 9.80665;  // m/s^2, the thrust model's reference
+constexpr double kMinCosTilt = 0.5;   // tilt compensation stops growing past 60 deg
 constexpr double kNoCap = std::numeric_limits<double>::infinity();
 
 }  // namespace
@@ -34,8 +34,8 @@ Stabiliser::Stabiliser(const StabiliserParams& params)
       height_accel_(params_.height_accel) {}
 
 void Stabiliser::Reset() {
-  for (Pid* pid : {&roll_angle_, &roll_rate_, &pitch_angle_, &pitch_rate_, &yaw_angle_, &yaw_rate_,
-                   &height_position_, &height_speed_, &height_accel_}) {
+  for (Pid* pid : {&roll_angle_, &roll_rate_, &pitch_angle_, &pitch_rate_, &yaw_angle_, &yaw_rate_, &height_position_,
+                   &height_speed_, &height_accel_}) {
     pid->Reset();
   }
   has_yaw_ = false;
@@ -79,8 +79,8 @@ msgs::MotorCommand Stabiliser::Update(const msgs::NavEstimate& est, const msgs::
   // Height: position -> speed -> acceleration -> collective.
   const double speed_sp = height_position_.Update(cmd.height_m * p.height_scale, est.p_WB.z() * p.height_scale, dt);
   const double accel_sp = height_speed_.Update(speed_sp, est.v_WB.z() * p.speed_scale, dt);
-  const double collective = height_accel_.Update(accel_sp, est.a_WB.z() * p.accel_scale, dt) +
-                            p.height_accel_feedforward * accel_sp;
+  const double collective =
+      height_accel_.Update(accel_sp, est.a_WB.z() * p.accel_scale, dt) + p.height_accel_feedforward * accel_sp;
   const double cos_tilt = std::max(attitude.cos_tilt, kMinCosTilt);
 
   msgs::MotorCommand out;

@@ -13,22 +13,22 @@
 // the paper's degree-based gains run unchanged.
 #include "nav/control/mixer.h"
 #include "nav/control/pid.h"
+#include "nav/control/stabiliser_params.h"
 #include "rig/base/msgs/control.h"
 #include "rig/base/msgs/estimate.h"
 #include "rig/base/msgs/time.h"
-#include "nav/control/stabiliser_params.h"
 
 namespace boomerang::nav {
 
 // Intermediate values of the last Update, for logs and tests.
 struct StabiliserDebug {
-  Eigen::Vector3d rate_setpoint = Eigen::Vector3d::Zero();  // rate-loop input units
-  Eigen::Vector3d attitude_output = Eigen::Vector3d::Zero(); // rate-loop outputs (roll, pitch, yaw)
-  double speed_setpoint = 0.0;  // speed units
-  double accel_setpoint = 0.0;  // accel units
-  double collective = 0.0;      // accel-loop output incl. feed-forward
-  double base_power = 0.0;      // additive mode
-  double thrust_n = 0.0;        // wrench mode
+  Eigen::Vector3d rate_setpoint = Eigen::Vector3d::Zero();    // rate-loop input units
+  Eigen::Vector3d attitude_output = Eigen::Vector3d::Zero();  // rate-loop outputs (roll, pitch, yaw)
+  double speed_setpoint = 0.0;                                // speed units
+  double accel_setpoint = 0.0;                                // accel units
+  double collective = 0.0;                                    // accel-loop output incl. feed-forward
+  double base_power = 0.0;                                    // additive mode
+  double thrust_n = 0.0;                                      // wrench mode
   double roll_pitch_scale = 1.0;
 };
 
@@ -40,8 +40,7 @@ class Stabiliser {
   // a_WB.z. The command's roll/pitch/yaw are ZYX Euler angles (rad), height_m in m;
   // max_thrust_ratio caps the collective at that fraction of the hover thrust, and,
   // below 1, scales the torques by it too; maybe_landed holds the attitude integrals.
-  msgs::MotorCommand Update(const msgs::NavEstimate& est, const msgs::AttitudeHeightCommand& cmd,
-                            msgs::TimeNs t);
+  msgs::MotorCommand Update(const msgs::NavEstimate& est, const msgs::AttitudeHeightCommand& cmd, msgs::TimeNs t);
 
   // Clears all nine PIDs (integrals and derivative memory) and the yaw unwrapping.
   void Reset();

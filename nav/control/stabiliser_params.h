@@ -7,11 +7,11 @@
 namespace boomerang::nav {
 
 struct StabiliserParams {
-  PidParams roll_angle;       // in: roll (angle units), out: roll-rate setpoint (rate units)
-  PidParams roll_rate;        // in: roll rate (rate units), out: roll command (see attitude_output_scale)
+  PidParams roll_angle;  // in: roll (angle units), out: roll-rate setpoint (rate units)
+  PidParams roll_rate;   // in: roll rate (rate units), out: roll command (see attitude_output_scale)
   PidParams pitch_angle;
   PidParams pitch_rate;
-  PidParams yaw_angle;        // the yaw error is wrapped to (-pi, pi] before scaling
+  PidParams yaw_angle;  // the yaw error is wrapped to (-pi, pi] before scaling
   PidParams yaw_rate;
   PidParams height_position;  // in: height (height units), out: climb-speed setpoint (speed units)
   PidParams height_speed;     // in: climb speed (speed units), out: vertical-accel setpoint (accel units)

@@ -6,7 +6,6 @@
 #include <cmath>
 #include <limits>
 
-
 namespace boomerang::nav {
 
 namespace {
@@ -19,9 +18,7 @@ using Eigen::Vector3d;
 
 Matrix3d Skew(const Vector3d& v) {
   Matrix3d m;
-  m << 0.0, -v.z(), v.y(),
-       v.z(), 0.0, -v.x(),
-       -v.y(), v.x(), 0.0;
+  m << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
   return m;
 }
 
@@ -47,10 +44,14 @@ double Square(double x) { return x * x; }
 
 const char* ToString(UpdateStatus s) {
   switch (s) {
-    case UpdateStatus::kAccepted: return "accepted";
-    case UpdateStatus::kRejected: return "rejected";
-    case UpdateStatus::kReset: return "reset";
-    case UpdateStatus::kSkipped: return "skipped";
+    case UpdateStatus::kAccepted:
+      return "accepted";
+    case UpdateStatus::kRejected:
+      return "rejected";
+    case UpdateStatus::kReset:
+      return "reset";
+    case UpdateStatus::kSkipped:
+      return "skipped";
   }
   return "?";
 }
@@ -170,15 +171,14 @@ void Eskf::Predict(const msgs::ImuSample& imu) {
   const Matrix3d F_thetatheta = dq.toRotationMatrix().transpose();
   Eigen::Matrix<double, 9, kN> FP;  // rows X of F P
   FP.middleRows<3>(0) = P_.middleRows<3>(kP) + dt * P_.middleRows<3>(kV);
-  FP.middleRows<3>(3) = P_.middleRows<3>(kV) + F_vtheta.lazyProduct(P_.middleRows<3>(kTheta)) +
-                        F_vba.lazyProduct(P_.middleRows<3>(kBa));
+  FP.middleRows<3>(3) =
+      P_.middleRows<3>(kV) + F_vtheta.lazyProduct(P_.middleRows<3>(kTheta)) + F_vba.lazyProduct(P_.middleRows<3>(kBa));
   FP.middleRows<3>(6) = F_thetatheta.lazyProduct(P_.middleRows<3>(kTheta)) - dt * P_.middleRows<3>(kBg);
   Eigen::Matrix<double, 9, 9> P_XX;
   P_XX.middleCols<3>(0) = FP.middleCols<3>(kP) + dt * FP.middleCols<3>(kV);
   P_XX.middleCols<3>(3) = FP.middleCols<3>(kV) + FP.middleCols<3>(kTheta).lazyProduct(F_vtheta.transpose()) +
                           FP.middleCols<3>(kBa).lazyProduct(F_vba.transpose());
-  P_XX.middleCols<3>(6) =
-      FP.middleCols<3>(kTheta).lazyProduct(F_thetatheta.transpose()) - dt * FP.middleCols<3>(kBg);
+  P_XX.middleCols<3>(6) = FP.middleCols<3>(kTheta).lazyProduct(F_thetatheta.transpose()) - dt * FP.middleCols<3>(kBg);
   // Symmetric by construction outside P_XX; average its two triangles.
   for (int j = 0; j < 9; ++j) {
     P_(j, j) = P_XX(j, j);

@@ -9,12 +9,12 @@
 #include <Eigen/Geometry>
 #include <cstdint>
 
+#include "nav/estimation/eskf_params.h"
 #include "nav/estimation/state_history.h"
 #include "rig/base/msgs/estimate.h"
 #include "rig/base/msgs/nav_report.h"
 #include "rig/base/msgs/sensors.h"
 #include "rig/base/msgs/time.h"
-#include "nav/estimation/eskf_params.h"
 
 namespace boomerang::nav {
 

@@ -6,40 +6,40 @@ namespace boomerang::nav {
 
 struct EskfParams {
   // --- IMU noise (continuous-time densities; the discrete variance is density^2 * dt).
-  double accel_noise_density = 0.01;         // m/s^2/sqrt(Hz): accelerometer white noise (inflate for vibration)
-  double gyro_noise_density = 5.0e-4;        // rad/s/sqrt(Hz): gyroscope white noise
-  double accel_bias_random_walk = 1.0e-3;    // m/s^3/sqrt(Hz): accelerometer bias drift
-  double gyro_bias_random_walk = 1.0e-5;     // rad/s^2/sqrt(Hz): gyroscope bias drift
-  double baro_bias_random_walk = 0.01;       // m/s/sqrt(Hz): barometer drift (weather, temperature)
+  double accel_noise_density = 0.01;       // m/s^2/sqrt(Hz): accelerometer white noise (inflate for vibration)
+  double gyro_noise_density = 5.0e-4;      // rad/s/sqrt(Hz): gyroscope white noise
+  double accel_bias_random_walk = 1.0e-3;  // m/s^3/sqrt(Hz): accelerometer bias drift
+  double gyro_bias_random_walk = 1.0e-5;   // rad/s^2/sqrt(Hz): gyroscope bias drift
+  double baro_bias_random_walk = 0.01;     // m/s/sqrt(Hz): barometer drift (weather, temperature)
   // A clipped accelerometer axis (ImuSample::accel_clipped) hides a velocity change of
   // unknown size: this 1-sigma, m/s, is added along that body axis for the step.
   // A 2 m/s touchdown stops in one physics tick, about 190 g against a 16 g full scale.
   double accel_clip_velocity_sigma_mps = 2.0;
 
   // --- Initial 1-sigma uncertainties.
-  double initial_position_sigma_m = 1.0;          // horizontal, when no position is given
-  double initial_height_sigma_m = 0.1;            // vertical (z = height above take-off is known)
-  double initial_velocity_sigma_mps = 0.1;        // at rest
-  double initial_tilt_sigma_rad = 0.02;           // roll/pitch from the accelerometer
-  double initial_yaw_sigma_rad = 0.1;             // heading from the magnetometer
+  double initial_position_sigma_m = 1.0;    // horizontal, when no position is given
+  double initial_height_sigma_m = 0.1;      // vertical (z = height above take-off is known)
+  double initial_velocity_sigma_mps = 0.1;  // at rest
+  double initial_tilt_sigma_rad = 0.02;     // roll/pitch from the accelerometer
+  double initial_yaw_sigma_rad = 0.1;       // heading from the magnetometer
   double initial_accel_bias_sigma_mps2 = 0.1;
   double initial_gyro_bias_sigma_radps = 0.01;
   double initial_baro_bias_sigma_m = 0.5;
-  bool init_gyro_bias_from_rest = true;           // the averaged at-rest gyro is the initial gyro bias
-  double init_accel_sigma_mps2 = 0.02;            // noise of the averaged at-rest specific force; levelling
-                                                  // ties tilt to the accel bias with this sigma (see docs)
+  bool init_gyro_bias_from_rest = true;  // the averaged at-rest gyro is the initial gyro bias
+  double init_accel_sigma_mps2 = 0.02;   // noise of the averaged at-rest specific force; levelling
+                                         // ties tilt to the accel bias with this sigma (see docs)
 
   // --- Environment.
-  double gravity_mps2 = 9.80665;                  // magnitude; W is ENU, gravity is -z
+  double gravity_mps2 = 9.80665;  // magnitude; W is ENU, gravity is -z
   // Earth's field direction where the vehicle flies (the rig hands it over from the scenario).
-  double mag_declination_rad = 0.0;               // magnetic north east of true north, positive east
-  double mag_inclination_rad = 0.0;               // dip below the horizontal, positive down
+  double mag_declination_rad = 0.0;  // magnetic north east of true north, positive east
+  double mag_inclination_rad = 0.0;  // dip below the horizontal, positive down
 
   // --- GPS.
-  double gps_horizontal_sigma_m = 1.5;    // used when a fix reports no accuracy (<= 0)
-  double gps_vertical_sigma_m = 3.0;      // likewise
-  double gps_min_sigma_m = 0.1;           // floor on the reported accuracies
-  double gps_velocity_sigma_mps = 0.1;    // GpsFix has no velocity accuracy; twice an M8's 0.05 m/s
+  double gps_horizontal_sigma_m = 1.5;  // used when a fix reports no accuracy (<= 0)
+  double gps_vertical_sigma_m = 3.0;    // likewise
+  double gps_min_sigma_m = 0.1;         // floor on the reported accuracies
+  double gps_velocity_sigma_mps = 0.1;  // GpsFix has no velocity accuracy; twice an M8's 0.05 m/s
   // Most of a GNSS position error is slow (atmosphere, orbits, multipath): a horizontal
   // random-walk state b_gps takes it, z_h = p_h + b_gps + white. b_gps is 0 at
   // initialisation, so the filter's frame is the GPS's frame at take-off (the frame of
@@ -50,8 +50,8 @@ struct EskfParams {
   // (a fixed b subtracted from it would leave almost nothing white for a receiver that
   // reports better than b, and every fix would fail the gate). b = 0 turns the state
   // off: the whole reported accuracy is then white.
-  double gps_bias_sigma_m = 2.0;          // m per axis, stationary 1-sigma of the slow part
-  double gps_white_sigma_m = 0.7;         // m per axis, the white part beside it
+  double gps_bias_sigma_m = 2.0;            // m per axis, stationary 1-sigma of the slow part
+  double gps_white_sigma_m = 0.7;           // m per axis, the white part beside it
   double gps_bias_time_constant_s = 600.0;  // its correlation time; the state's random walk
                                             // is sigma * sqrt(2 / tau) per sqrt(s)
   // Fuse GPS z (the caller makes it height above take-off). Off by default, as in PX4's
@@ -65,28 +65,28 @@ struct EskfParams {
                                           // reset position/velocity to the fix (0 = never)
 
   // --- Barometer (height above take-off; the bias state absorbs drift).
-  double baro_sigma_m = 0.3;              // white noise of one baro height sample
-  double baro_gate_chi2 = 10.83;          // 1 dof, 99.9 %
-  int baro_reset_after_rejections = 25;   // after this many rejections in a row (0.5 s at
-                                          // 50 Hz), reset the height to the barometer (0 = never)
+  double baro_sigma_m = 0.3;                   // white noise of one baro height sample
+  double baro_gate_chi2 = 10.83;               // 1 dof, 99.9 %
+  int baro_reset_after_rejections = 25;        // after this many rejections in a row (0.5 s at
+                                               // 50 Hz), reset the height to the barometer (0 = never)
   double baro_reset_velocity_sigma_mps = 1.0;  // vertical-velocity 1-sigma after such a reset
 
   // --- Magnetometer (heading only, see UpdateMag).
-  double mag_heading_sigma_rad = 0.05;    // heading noise incl. local disturbances
-  double mag_gate_chi2 = 10.83;           // 1 dof, 99.9 %
+  double mag_heading_sigma_rad = 0.05;         // heading noise incl. local disturbances
+  double mag_gate_chi2 = 10.83;                // 1 dof, 99.9 %
   double mag_inclination_tolerance_rad = 0.0;  // reject a sample whose measured dip differs
                                                // from mag_inclination_rad by more (0 = off)
 
   // --- Visual fixes (map localisation, visual odometry).
-  double position2d_gate_chi2 = 13.82;    // 2 dof, 99.9 %
-  double yaw_gate_chi2 = 10.83;           // 1 dof, 99.9 %
-  double velocity2d_gate_chi2 = 13.82;    // 2 dof, 99.9 %
+  double position2d_gate_chi2 = 13.82;  // 2 dof, 99.9 %
+  double yaw_gate_chi2 = 10.83;         // 1 dof, 99.9 %
+  double velocity2d_gate_chi2 = 13.82;  // 2 dof, 99.9 %
 
   // --- Bookkeeping.
-  double history_period_s = 0.005;        // spacing of the state history for delayed
-                                          // measurements; 256 entries, so 1.28 s at the default
-  double max_measurement_age_s = 1.0;     // older measurements are skipped; keep <= 256 * history_period_s
-  double position_valid_sigma_m = 5.0;    // NavEstimate::position_valid while the horizontal 1-sigma is below
+  double history_period_s = 0.005;      // spacing of the state history for delayed
+                                        // measurements; 256 entries, so 1.28 s at the default
+  double max_measurement_age_s = 1.0;   // older measurements are skipped; keep <= 256 * history_period_s
+  double position_valid_sigma_m = 5.0;  // NavEstimate::position_valid while the horizontal 1-sigma is below
 
   template <class Archive>
   void Serialize(Archive* a) {
@@ -109,8 +109,8 @@ struct EskfParams {
     a->Derived("gravity_mps2", gravity_mps2, "m/s^2", Range::Positive(), "environment.gravity_mps2");
     a->Derived("mag_declination_rad", mag_declination_rad, "rad", Range::Between(-3.141592653589793, 3.141592653589793),
                "sensors.magnetometer.declination_deg");
-    a->Derived("mag_inclination_rad", mag_inclination_rad, "rad", Range::Between(-1.5707963267948966, 1.5707963267948966),
-               "sensors.magnetometer.inclination_deg");
+    a->Derived("mag_inclination_rad", mag_inclination_rad, "rad",
+               Range::Between(-1.5707963267948966, 1.5707963267948966), "sensors.magnetometer.inclination_deg");
     a->Visit("gps_horizontal_sigma_m", gps_horizontal_sigma_m, "m", Range::Positive());
     a->Visit("gps_vertical_sigma_m", gps_vertical_sigma_m, "m", Range::Positive());
     a->Visit("gps_min_sigma_m", gps_min_sigma_m, "m", Range::Positive());

@@ -6,7 +6,9 @@
 namespace boomerang::nav {
 
 Estimator::Estimator(const EstimatorParams& params)
-    : params_((ValidateParams("estimator", params), params)), eskf_(params.eskf), baro_(params.baro_reference_samples) {}
+    : params_((ValidateParams("estimator", params), params)),
+      eskf_(params.eskf),
+      baro_(params.baro_reference_samples) {}
 
 void Estimator::ResetInitWindow() {
   imu_count_ = 0;

@@ -7,9 +7,9 @@
 
 #include "nav/estimation/baro_height.h"
 #include "nav/estimation/eskf.h"
+#include "nav/estimation/estimator_params.h"
 #include "rig/base/msgs/estimate.h"
 #include "rig/base/msgs/sensors.h"
-#include "nav/estimation/estimator_params.h"
 
 namespace boomerang::nav {
 

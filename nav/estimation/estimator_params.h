@@ -7,20 +7,20 @@ namespace boomerang::nav {
 
 struct EstimatorParams {
   EskfParams eskf;
-  double init_duration_s = 1.0;           // s: at-rest IMU window averaged for initialisation
-  double init_max_accel_std_mps2 = 1.0;   // restart the window if the specific force scatters more
-                                          // (the vehicle was moved); 0 = no check
-  double init_mag_timeout_s = 2.0;        // s: after the window plus this long without a mag sample,
-                                          // initialise without heading (yaw 0, sigma pi)
-  int baro_reference_samples = 20;        // samples averaged into the take-off pressure reference
-  double initial_height_m = 0.0;          // m: body-origin height above the ground at rest; z at take-off
+  double init_duration_s = 1.0;          // s: at-rest IMU window averaged for initialisation
+  double init_max_accel_std_mps2 = 1.0;  // restart the window if the specific force scatters more
+                                         // (the vehicle was moved); 0 = no check
+  double init_mag_timeout_s = 2.0;       // s: after the window plus this long without a mag sample,
+                                         // initialise without heading (yaw 0, sigma pi)
+  int baro_reference_samples = 20;       // samples averaged into the take-off pressure reference
+  double initial_height_m = 0.0;         // m: body-origin height above the ground at rest; z at take-off
   bool use_gps = true;
   bool use_mag = true;
   bool use_baro = true;
   bool gps_height_relative_to_takeoff = true;  // GPS z fused as height above take-off (offset from the
                                                // mean at-rest GPS z, or the first fix's innovation)
-  double zupt_sigma_mps = 0.02;           // zero-velocity update noise while SetStationary(true)
-  double zupt_period_s = 0.05;            // s: spacing of those updates
+  double zupt_sigma_mps = 0.02;                // zero-velocity update noise while SetStationary(true)
+  double zupt_period_s = 0.05;                 // s: spacing of those updates
 
   // The YAML's `estimator:` mapping holds these and the filter's keys side by side.
   template <class Archive>

@@ -55,7 +55,8 @@ KinematicState StateHistory::Interpolate(msgs::TimeNs t) const {
   int hi = size_ - 1;
   while (hi - lo > 1) {
     const int mid = (lo + hi) / 2;
-    if (Raw(mid).t <= t) lo = mid; else hi = mid;
+    if (Raw(mid).t <= t) lo = mid;
+    else hi = mid;
   }
   return Blend(At(lo), At(hi), t);
 }
@@ -70,8 +71,7 @@ KinematicState StateHistory::Blend(const KinematicState& a, const KinematicState
   return out;
 }
 
-void StateHistory::Shift(const Eigen::Vector3d& dp, const Eigen::Vector3d& dv,
-                         const Eigen::Quaterniond& dq_W) {
+void StateHistory::Shift(const Eigen::Vector3d& dp, const Eigen::Vector3d& dv, const Eigen::Quaterniond& dq_W) {
   dp_ += dp;
   dv_ += dv;
   dq_ = (dq_W * dq_).normalized();

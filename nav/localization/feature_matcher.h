@@ -8,16 +8,16 @@
 
 #include <Eigen/Core>
 
+#include "nav/localization/feature_matcher_params.h"
 #include "nav/mapping/grid_map.h"
 #include "nav/vision/ground_feature.h"
-#include "nav/localization/feature_matcher_params.h"
 
 namespace boomerang::nav {
 
 struct FeatureMatch {
-  int query = 0;                                     // index into the frame's features
-  Eigen::Vector2d from = Eigen::Vector2d::Zero();    // the frame feature's ground position, m
-  Eigen::Vector2d to = Eigen::Vector2d::Zero();      // the matched point's position, m
+  int query = 0;                                   // index into the frame's features
+  Eigen::Vector2d from = Eigen::Vector2d::Zero();  // the frame feature's ground position, m
+  Eigen::Vector2d to = Eigen::Vector2d::Zero();    // the matched point's position, m
   int hamming = 0;
 };
 

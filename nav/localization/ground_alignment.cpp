@@ -32,10 +32,9 @@ GroundAlignment AlignGround(const std::vector<FeatureMatch>& matches, const Eige
   // OpenCV's RANSAC draws from its own fixed-seed generator: the same matches give the
   // same transform on every run and thread.
   std::vector<std::uint8_t> inlier_mask;
-  const cv::Mat T = cv::estimateAffinePartial2D(from, to, inlier_mask, cv::RANSAC, params.ransac_threshold_m,
-                                                static_cast<std::size_t>(params.ransac_iterations),
-                                                params.ransac_confidence,
-                                                static_cast<std::size_t>(params.refine_iterations));
+  const cv::Mat T = cv::estimateAffinePartial2D(
+      from, to, inlier_mask, cv::RANSAC, params.ransac_threshold_m, static_cast<std::size_t>(params.ransac_iterations),
+      params.ransac_confidence, static_cast<std::size_t>(params.refine_iterations));
   if (T.empty()) {
     a.reason = "no consistent transform";
     return a;

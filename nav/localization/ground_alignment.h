@@ -14,17 +14,17 @@
 namespace boomerang::nav {
 
 struct GroundAlignment {
-  bool found = false;        // RANSAC produced a transform
-  bool accepted = false;     // ... and it passed the quality test
-  std::string reason;        // why not, when not accepted
+  bool found = false;     // RANSAC produced a transform
+  bool accepted = false;  // ... and it passed the quality test
+  std::string reason;     // why not, when not accepted
   double scale = 1.0;
-  double angle_rad = 0.0;    // counter-clockwise
+  double angle_rad = 0.0;                                 // counter-clockwise
   Eigen::Vector2d center = Eigen::Vector2d::Zero();       // the point it was fitted about (the pivot)
   Eigen::Vector2d translation = Eigen::Vector2d::Zero();  // of the pivot, m
   int matches = 0;
   int inliers = 0;
-  double rms_m = 0.0;        // inlier residual, m
-  double spread_m = 0.0;     // RMS distance of the inliers from their centroid, m
+  double rms_m = 0.0;     // inlier residual, m
+  double spread_m = 0.0;  // RMS distance of the inliers from their centroid, m
 
   // Where the transform puts a point.
   Eigen::Vector2d Apply(const Eigen::Vector2d& p) const;

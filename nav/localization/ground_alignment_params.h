@@ -10,12 +10,12 @@ struct AlignmentParams {
   double ransac_threshold_m = 1.0;  // inlier distance on the ground, m
   int ransac_iterations = 500;
   double ransac_confidence = 0.995;
-  int refine_iterations = 10;       // Levenberg-Marquardt on the inliers
+  int refine_iterations = 10;  // Levenberg-Marquardt on the inliers
   // Quality test.
   int min_inliers = 12;
-  double min_inlier_ratio = 0.3;    // inliers / matches
-  double max_scale_error = 0.08;    // |scale - 1|
-  double max_rotation_rad = 0.15;   // |rotation|
+  double min_inlier_ratio = 0.3;   // inliers / matches
+  double max_scale_error = 0.08;   // |scale - 1|
+  double max_rotation_rad = 0.15;  // |rotation|
 
   template <class Archive>
   void Serialize(Archive* a) {

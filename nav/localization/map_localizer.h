@@ -11,18 +11,18 @@
 
 #include "nav/localization/feature_matcher.h"
 #include "nav/localization/ground_alignment.h"
+#include "nav/localization/map_localizer_params.h"
 #include "nav/mapping/grid_map.h"
 #include "nav/vision/ground_feature.h"
-#include "nav/localization/map_localizer_params.h"
 
 namespace boomerang::nav {
 
 struct PositionFix {
   bool accepted = false;
-  std::string reason;                                   // when refused
-  Eigen::Vector2d p_W = Eigen::Vector2d::Zero();        // corrected position of the predicted point, m
-  Eigen::Matrix2d cov = Eigen::Matrix2d::Identity();    // m^2
-  double yaw_rad = 0.0;                                 // corrected heading
+  std::string reason;                                 // when refused
+  Eigen::Vector2d p_W = Eigen::Vector2d::Zero();      // corrected position of the predicted point, m
+  Eigen::Matrix2d cov = Eigen::Matrix2d::Identity();  // m^2
+  double yaw_rad = 0.0;                               // corrected heading
   double yaw_sigma_rad = 0.0;
   GroundAlignment alignment;
 };

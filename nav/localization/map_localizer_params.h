@@ -8,7 +8,7 @@
 namespace boomerang::nav {
 
 struct MapLocalizerParams {
-  MatchParams match;          // match.gate_radius_m is the least gate
+  MatchParams match;  // match.gate_radius_m is the least gate
   AlignmentParams alignment;
   // The gate widens with the prediction's uncertainty: gate_sigmas * sigma + the least
   // gate, capped at max_gate_m.

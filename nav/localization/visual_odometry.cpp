@@ -37,9 +37,9 @@ VelocityFix VisualOdometry::Track(const std::vector<GroundFeature>& frame, const
   }
   // Where the current body is, in the keyframe's (estimate-projected) ground frame.
   const Eigen::Vector2d displacement = fix.alignment.Apply(p_est) - keyframe_p_;
-  const double sigma_d = std::hypot(TranslationSigma(fix.alignment, params_.sigma_inflation,
-                                                     params_.min_displacement_sigma_m),
-                                    params_.displacement_sigma_fraction * displacement.norm());
+  const double sigma_d =
+      std::hypot(TranslationSigma(fix.alignment, params_.sigma_inflation, params_.min_displacement_sigma_m),
+                 params_.displacement_sigma_fraction * displacement.norm());
   fix.accepted = true;
   fix.v_W = displacement / dt;
   fix.cov = (sigma_d * sigma_d / (dt * dt)) * Eigen::Matrix2d::Identity();

@@ -11,9 +11,9 @@
 
 #include "nav/localization/feature_matcher.h"
 #include "nav/localization/ground_alignment.h"
+#include "nav/localization/visual_odometry_params.h"
 #include "nav/vision/ground_feature.h"
 #include "rig/base/msgs/time.h"
-#include "nav/localization/visual_odometry_params.h"
 
 namespace boomerang::nav {
 

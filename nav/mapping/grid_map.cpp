@@ -75,9 +75,7 @@ class Reader {
   }
   std::size_t pos() const { return pos_; }
   std::size_t left() const { return end_ - pos_; }
-  [[noreturn]] void Fail(const std::string& why) const {
-    throw MapFileError("map file '" + source_ + "': " + why);
-  }
+  [[noreturn]] void Fail(const std::string& why) const { throw MapFileError("map file '" + source_ + "': " + why); }
 
  private:
   void Need(std::size_t n, const char* what) const {
@@ -284,7 +282,8 @@ GridMap GridMap::Deserialise(const std::vector<std::uint8_t>& bytes, const std::
     map.points_ += n;
   }
   if (r.pos() != body || bytes.size() < 8) {
-    if (r.pos() > body || bytes.size() < 8) r.Fail("truncated (" + std::to_string(bytes.size()) + " bytes; no checksum)");
+    if (r.pos() > body || bytes.size() < 8)
+      r.Fail("truncated (" + std::to_string(bytes.size()) + " bytes; no checksum)");
     r.Fail(std::to_string(body - r.pos()) + " unexpected bytes after the last cell");
   }
   const std::uint64_t stored = r.U64("checksum");

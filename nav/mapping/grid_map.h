@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "rig/base/msgs/nav_report.h"
 #include "nav/mapping/grid_map_params.h"
 #include "rig/base/bad_input.h"
+#include "rig/base/msgs/nav_report.h"
 
 namespace boomerang::nav {
 

@@ -6,9 +6,9 @@
 namespace boomerang::nav {
 
 struct LandDetectorParams {
-  double touchdown_height_m = 0.3;         // below this (estimated) the drone is near the ground, m
-  double touchdown_speed_mps = 0.3;        // ... and slower than this vertically
-  double touchdown_confirm_s = 0.5;        // ... for this long => motors off, landed
+  double touchdown_height_m = 0.3;   // below this (estimated) the drone is near the ground, m
+  double touchdown_speed_mps = 0.3;  // ... and slower than this vertically
+  double touchdown_confirm_s = 0.5;  // ... for this long => motors off, landed
   // Also landed: the height setpoint this far below the estimate while the vehicle no
   // longer descends (the ground holds it up, whatever the barometer says), m.
   double touchdown_setpoint_gap_m = 1.0;

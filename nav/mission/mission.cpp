@@ -94,14 +94,14 @@ void Mission::DetectJamming(const LinkState& link, const msgs::NavEstimate& est,
       Transition(NavState::kHold, t, std::string("jammed: ") + what + ", holding on dead reckoning");
       break;
     case JamAction::kReturnHome:
-      StartReturn(est, t, std::string("jammed: ") + what + ", returning home" +
-                              (params_.return_route == ReturnRoute::kRetrace ? " over the outbound route" : " directly"));
+      StartReturn(est, t,
+                  std::string("jammed: ") + what + ", returning home" +
+                      (params_.return_route == ReturnRoute::kRetrace ? " over the outbound route" : " directly"));
       break;
   }
 }
 
-const MissionOutput& Mission::Update(const msgs::NavEstimate& est, const LinkState& link, msgs::TimeNs t,
-                                     double dt_s) {
+const MissionOutput& Mission::Update(const msgs::NavEstimate& est, const LinkState& link, msgs::TimeNs t, double dt_s) {
   const NavState s = out_.state;
   if (s == NavState::kIdle || s == NavState::kLanded) return out_;
 
@@ -116,7 +116,8 @@ const MissionOutput& Mission::Update(const msgs::NavEstimate& est, const LinkSta
     // destination the setpoint goes on sinking, to at most the touchdown gap (and a
     // margin) below the estimate, so the height loop gives up thrust on the ground and
     // the land detector sees it held up. It never climbs back.
-    const double floor_z = std::min(target_z, est.p_WB.z() - params_.land.touchdown_setpoint_gap_m - kTouchdownGapMarginM);
+    const double floor_z =
+        std::min(target_z, est.p_WB.z() - params_.land.touchdown_setpoint_gap_m - kTouchdownGapMarginM);
     const double next = out_.height_setpoint_m - down;
     out_.height_setpoint_m = next >= floor_z ? next : std::min(out_.height_setpoint_m, floor_z);
   } else {
@@ -171,8 +172,7 @@ const MissionOutput& Mission::Update(const msgs::NavEstimate& est, const LinkSta
       if (msgs::ToSeconds(t - home_reached_t_) >= params_.home_hold_s) StartDescent(est, t, "home reached: landing");
       break;
     case NavState::kDescend: {
-      const LandDetection& land =
-          land_.Update(est, out_.height_setpoint_m, out_.destination_W.z(), link.low_thrust, t);
+      const LandDetection& land = land_.Update(est, out_.height_setpoint_m, out_.destination_W.z(), link.low_thrust, t);
       out_.max_thrust_ratio = land.max_thrust_ratio;
       out_.maybe_landed = land.maybe_landed;
       if (land.landed) {

@@ -74,7 +74,7 @@ class Mission {
   std::vector<msgs::MissionEvent> events_;
   std::size_t waypoint_ = 0;
   msgs::TimeNs start_t_ = 0;
-  msgs::TimeNs reached_t_ = -1;        // when the current target was first reached, -1 = not yet
+  msgs::TimeNs reached_t_ = -1;  // when the current target was first reached, -1 = not yet
   msgs::TimeNs links_lost_since_ = -1;
   msgs::TimeNs hold_since_ = 0;
   bool jammed_ = false;

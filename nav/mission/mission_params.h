@@ -35,9 +35,9 @@ inline const EnumNames<ReturnRoute> kReturnRouteNames = {{"retrace", ReturnRoute
                                                          {"direct", ReturnRoute::kDirect}};
 
 struct MissionParams {
-  double takeoff_height_m = 10.0;          // m above take-off
-  double climb_speed_mps = 2.0;            // height-setpoint ramp on take-off
-  double descent_speed_mps = 1.0;          // height-setpoint ramp when landing
+  double takeoff_height_m = 10.0;  // m above take-off
+  double climb_speed_mps = 2.0;    // height-setpoint ramp on take-off
+  double descent_speed_mps = 1.0;  // height-setpoint ramp when landing
   // Below this estimated height the landing ramp slows to land_speed_mps (PX4's
   // MPC_LAND_ALT2 and MPC_LAND_SPEED), so the ground never comes at the full descent
   // speed. m; 0 = off, the default: without GPS the last metres are flown on
@@ -45,20 +45,20 @@ struct MissionParams {
   // home at the median of 52 Monte Carlo trials (two beyond 5 m). The touchdown is safe
   // without it (clip-aware filter, land detector on thrust).
   double land_slow_height_m = 0.0;
-  double land_speed_mps = 0.7;             // m/s; never faster than descent_speed_mps
-  double acceptance_radius_m = 1.0;        // waypoint reached within this horizontal distance
-  double acceptance_height_m = 1.0;        // ... and this vertical distance
-  std::vector<Waypoint> route;             // outbound waypoints, in order
+  double land_speed_mps = 0.7;       // m/s; never faster than descent_speed_mps
+  double acceptance_radius_m = 1.0;  // waypoint reached within this horizontal distance
+  double acceptance_height_m = 1.0;  // ... and this vertical distance
+  std::vector<Waypoint> route;       // outbound waypoints, in order
   EndAction end_action = EndAction::kLand;
   JamAction on_jam = JamAction::kHold;
   ReturnRoute return_route = ReturnRoute::kRetrace;
   // Over home, hold this long before the descent (the map fixes settle on the take-off
   // point), s.
   double home_hold_s = 5.0;
-  double jam_confirm_s = 2.0;              // GPS fix and RC link both lost this long => jammed, s
-  double jam_hold_s = 60.0;                // with kHold: hold this long, then land where it is, s
-  LandDetectorParams land;                 // the touchdown test (its keys sit beside these)
-  double max_mission_s = 600.0;            // the nav aborts (lands in place) past this, s
+  double jam_confirm_s = 2.0;    // GPS fix and RC link both lost this long => jammed, s
+  double jam_hold_s = 60.0;      // with kHold: hold this long, then land where it is, s
+  LandDetectorParams land;       // the touchdown test (its keys sit beside these)
+  double max_mission_s = 600.0;  // the nav aborts (lands in place) past this, s
 
   template <class Archive>
   void Serialize(Archive* a) {

@@ -59,8 +59,8 @@ struct CalibrationView {
 
 struct CalibrationResult {
   CameraIntrinsics intrinsics;
-  double rms_px = 0.0;                 // RMS reprojection error over all points
-  std::vector<double> per_view_rms_px; // one per view, in input order
+  double rms_px = 0.0;                  // RMS reprojection error over all points
+  std::vector<double> per_view_rms_px;  // one per view, in input order
   std::vector<std::string> view_names;
   int views_used = 0;
   // 1-sigma uncertainty of fx, fy, cx, cy (px) and k1, k2, p1, p2, k3 from the Jacobian

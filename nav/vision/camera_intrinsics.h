@@ -11,9 +11,9 @@
 namespace boomerang::nav {
 
 struct CameraIntrinsics {
-  int width = 0;   // px, > 0
-  int height = 0;  // px, > 0
-  Eigen::Matrix3d camera_matrix = Eigen::Matrix3d::Identity();       // [fx 0 cx; 0 fy cy; 0 0 1], px
+  int width = 0;                                                                 // px, > 0
+  int height = 0;                                                                // px, > 0
+  Eigen::Matrix3d camera_matrix = Eigen::Matrix3d::Identity();                   // [fx 0 cx; 0 fy cy; 0 0 1], px
   Eigen::Matrix<double, 5, 1> distortion = Eigen::Matrix<double, 5, 1>::Zero();  // k1, k2, p1, p2, k3
 
   double fx() const { return camera_matrix(0, 0); }

@@ -67,12 +67,12 @@ std::optional<std::vector<cv::Point2f>> FindChessboard(const cv::Mat& image, con
   std::vector<cv::Point2f> corners;
   bool found = false;
   if (params.sector_based) {
-    found = cv::findChessboardCornersSB(search, pattern, corners, cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_EXHAUSTIVE |
-                                                                       cv::CALIB_CB_ACCURACY);
+    found = cv::findChessboardCornersSB(search, pattern, corners,
+                                        cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_EXHAUSTIVE | cv::CALIB_CB_ACCURACY);
   } else {
-    found = cv::findChessboardCorners(search, pattern, corners,
-                                      cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE |
-                                          cv::CALIB_CB_FAST_CHECK);
+    found = cv::findChessboardCorners(
+        search, pattern, corners,
+        cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_FAST_CHECK);
   }
   if (!found || corners.size() != static_cast<std::size_t>(params.cols * params.rows)) return std::nullopt;
   if (scale < 1.0) {

@@ -44,8 +44,7 @@ void GroundProjector::PixelsToRays_C(const std::vector<cv::Point2f>& pixels,
 
 std::optional<Eigen::Vector3d> GroundProjector::IntersectGround(const Eigen::Vector3d& ray_C,
                                                                 const Eigen::Matrix3d& R_WC,
-                                                                const Eigen::Vector3d& p_WC,
-                                                                double height_m) const {
+                                                                const Eigen::Vector3d& p_WC, double height_m) const {
   if (!(height_m > 0.0)) return std::nullopt;
   const Eigen::Vector3d d_W = R_WC * ray_C;
   const double down = -d_W.z();

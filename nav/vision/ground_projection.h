@@ -40,9 +40,8 @@ class GroundProjector {
                                          const Eigen::Vector3d& p_WB, double height_m) const;
 
   // The same for many pixels (one undistortPoints call); `ground` gets one entry each.
-  void ProjectAll(const std::vector<cv::Point2f>& pixels, const Eigen::Quaterniond& q_WB,
-                  const Eigen::Vector3d& p_WB, double height_m,
-                  std::vector<std::optional<Eigen::Vector3d>>& ground) const;
+  void ProjectAll(const std::vector<cv::Point2f>& pixels, const Eigen::Quaterniond& q_WB, const Eigen::Vector3d& p_WB,
+                  double height_m, std::vector<std::optional<Eigen::Vector3d>>& ground) const;
 
   // The intersection for a camera-frame ray; the core of the above.
   std::optional<Eigen::Vector3d> IntersectGround(const Eigen::Vector3d& ray_C, const Eigen::Matrix3d& R_WC,

@@ -26,9 +26,8 @@ const std::vector<StarScale>& StarDetector::AllScales() {
   // ratio near the paper's (0.47) and grow the outer reach by about 1.27 per scale, with
   // near-regular octagons (m close to w / (1 + sqrt 2)).
   static const std::vector<StarScale> scales = {
-      {3, 0, 5, 2},     {3, 1, 5, 3},     {3, 2, 7, 3},     {5, 2, 9, 4},
-      {5, 3, 9, 7},     {5, 4, 13, 7},    {5, 5, 15, 10},   {9, 6, 19, 13},
-      {11, 8, 23, 17},  {13, 10, 29, 21}, {17, 13, 37, 27},
+      {3, 0, 5, 2},   {3, 1, 5, 3},   {3, 2, 7, 3},    {5, 2, 9, 4},     {5, 3, 9, 7},     {5, 4, 13, 7},
+      {5, 5, 15, 10}, {9, 6, 19, 13}, {11, 8, 23, 17}, {13, 10, 29, 21}, {17, 13, 37, 27},
   };
   return scales;
 }
@@ -99,9 +98,9 @@ std::vector<StarDetector::Tap> StarDetector::OctagonTaps(int m, int n) const {
   };
   const int h = (m + 2 * n - 1) / 2;
   const int da = -(m - 1) / 2, db = (m - 1) / 2;  // the top and bottom sides
-  const int dy0 = -h;                              // top row
-  const int dym = dy0 + n;                         // first row of the full-width middle
-  const int dy1 = dym + m;                         // first row of the bottom trapezoid
+  const int dy0 = -h;                             // top row
+  const int dym = dy0 + n;                        // first row of the full-width middle
+  const int dy1 = dym + m;                        // first row of the bottom trapezoid
   // The middle rectangle, rows dym .. dy1 - 1, columns -h .. h.
   tap(integral_, dy1 - 1, h, +1);
   tap(integral_, dym - 1, h, -1);

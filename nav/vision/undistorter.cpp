@@ -33,8 +33,7 @@ void Undistorter::Undistort(const msgs::Image& in, msgs::Image& out) const {
   if (in.pixels.size() != CvImageSize(intrinsics_)) {
     throw std::invalid_argument("Undistorter: frame of " + std::to_string(in.pixels.cols) + "x" +
                                 std::to_string(in.pixels.rows) + " px, calibrated for " +
-                                std::to_string(intrinsics_.width) + "x" +
-                                std::to_string(intrinsics_.height));
+                                std::to_string(intrinsics_.width) + "x" + std::to_string(intrinsics_.height));
   }
   if (out.pixels.data == in.pixels.data) throw std::invalid_argument("Undistorter: in and out share pixels");
   out.t_sample = in.t_sample;

@@ -5,8 +5,8 @@
 #include <opencv2/core.hpp>
 
 #include "nav/vision/camera_intrinsics.h"
-#include "rig/base/msgs/image.h"
 #include "nav/vision/undistorter_params.h"
+#include "rig/base/msgs/image.h"
 
 namespace boomerang::nav {
 

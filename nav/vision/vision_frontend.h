@@ -17,8 +17,8 @@
 #include "nav/vision/ground_projection.h"
 #include "nav/vision/keypoint_undistorter.h"
 #include "nav/vision/undistorter.h"
-#include "rig/base/msgs/image.h"
 #include "nav/vision/vision_frontend_params.h"
+#include "rig/base/msgs/image.h"
 
 namespace boomerang::nav {
 
@@ -44,8 +44,8 @@ class VisionFrontend {
   bool Project(const Eigen::Quaterniond& q_WB, const Eigen::Vector3d& p_WB, double height_m,
                std::vector<GroundFeature>& out) const;
   // The three stages.
-  bool Process(const msgs::Image& frame, const Eigen::Quaterniond& q_WB, const Eigen::Vector3d& p_WB,
-               double height_m, std::vector<GroundFeature>& out);
+  bool Process(const msgs::Image& frame, const Eigen::Quaterniond& q_WB, const Eigen::Vector3d& p_WB, double height_m,
+               std::vector<GroundFeature>& out);
 
   const Features& features() const { return features_; }
   const FeatureDetector& detector() const { return detector_; }
@@ -60,12 +60,12 @@ class VisionFrontend {
   FeatureDetector detector_;
   cv::Ptr<cv::CLAHE> clahe_;
   msgs::Image grey_;
-  std::optional<Undistorter> undistorter_;                  // UndistortMode::kFrame only
+  std::optional<Undistorter> undistorter_;                   // UndistortMode::kFrame only
   std::optional<KeypointUndistorter> keypoint_undistorter_;  // UndistortMode::kKeypoints only
   msgs::Image undistorted_frame_;
   Features features_;
   std::vector<cv::Point2f> raw_pixels_;
-  std::vector<cv::Point2f> pixels_;  // undistorted
+  std::vector<cv::Point2f> pixels_;      // undistorted
   std::vector<Eigen::Vector3d> rays_C_;  // of the detected keypoints, camera frame
 };
 

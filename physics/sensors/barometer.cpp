@@ -23,8 +23,9 @@ msgs::BaroSample Barometer::Sample(const Truth& truth) {
   // Round half away from zero to whole Pa, clamped into the UInt32 range (NaN reads 0).
   constexpr double kMax = static_cast<double>(std::numeric_limits<std::uint32_t>::max());
   const double rounded = std::round(p);
-  sample.pressure_pa = !(rounded > 0.0) ? 0u : rounded >= kMax ? std::numeric_limits<std::uint32_t>::max()
-                                                             : static_cast<std::uint32_t>(rounded);
+  sample.pressure_pa = !(rounded > 0.0)  ? 0u
+                       : rounded >= kMax ? std::numeric_limits<std::uint32_t>::max()
+                                         : static_cast<std::uint32_t>(rounded);
   return sample;
 }
 

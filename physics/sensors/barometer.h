@@ -4,8 +4,8 @@
 // pascals (UInt32, as /drone/barometer in the paper's Table 3).
 #include "physics/truth.h"
 #include "rig/base/msgs/sensors.h"
-#include "rig/base/rng.h"
 #include "rig/base/params.h"
+#include "rig/base/rng.h"
 
 namespace boomerang::physics {
 
@@ -31,7 +31,8 @@ struct BarometerParams {
   template <class Archive>
   void Serialize(Archive* a) {
     a->Visit("rate_hz", rate_hz, "Hz", Range::Positive());
-    a->Derived("ground_altitude_m", ground_altitude_m, "m", Range::Between(-400, 11000), "environment.ground_altitude_m");
+    a->Derived("ground_altitude_m", ground_altitude_m, "m", Range::Between(-400, 11000),
+               "environment.ground_altitude_m");
     a->Visit("noise_sigma_pa", noise_sigma_pa, "Pa", Range::NonNegative());
     a->Visit("bias_rw_density", bias_rw_density, "Pa/sqrt(s)", Range::NonNegative());
     a->Visit("offset_pa", offset_pa, "Pa", Range::Between(-1e5, 1e5));

@@ -3,7 +3,6 @@
 #include <cmath>
 #include <cstdint>
 
-
 namespace boomerang::physics {
 
 Gps::Gps(const GpsParams& params, Rng rng) : params_(params), rng_(rng) {

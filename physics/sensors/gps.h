@@ -9,8 +9,8 @@
 #include "physics/truth.h"
 #include "rig/base/msgs/sensors.h"
 #include "rig/base/msgs/time.h"
-#include "rig/base/rng.h"
 #include "rig/base/params.h"
+#include "rig/base/rng.h"
 
 namespace boomerang::physics {
 
@@ -88,7 +88,7 @@ class Gps {
   msgs::TimeNs reacquisition_ns_ = 0;
   double horizontal_sigma_m_ = 0.0;
   double vertical_sigma_m_ = 0.0;
-  bool lost_ = false;          // jammed at some sample and not yet reacquired
+  bool lost_ = false;           // jammed at some sample and not yet reacquired
   bool clear_started_ = false;  // while lost_: a clear sample has been seen since the last jammed one
   msgs::TimeNs clear_since_ = 0;
 };

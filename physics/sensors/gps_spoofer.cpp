@@ -6,9 +6,7 @@
 
 namespace boomerang::physics {
 
-GpsSpoofer::GpsSpoofer(const GpsSpooferParams& params) : params_(params) {
-  ValidateParams("spoofer", params);
-}
+GpsSpoofer::GpsSpoofer(const GpsSpooferParams& params) : params_(params) { ValidateParams("spoofer", params); }
 
 Eigen::Vector2d GpsSpoofer::OffsetAt(msgs::TimeNs t) const {
   if (!params_.enabled) return Eigen::Vector2d::Zero();
@@ -23,7 +21,8 @@ msgs::GpsFix GpsSpoofer::Apply(const msgs::GpsFix& fix) const {
   msgs::GpsFix out = fix;
   out.p_W.head<2>() += OffsetAt(fix.t_sample);
   const double since = msgs::ToSeconds(fix.t_sample) - params_.start_time_s;
-  if (params_.ramp_s > 0.0 && since >= 0.0 && since < params_.ramp_s) out.v_W.head<2>() += params_.offset_m / params_.ramp_s;
+  if (params_.ramp_s > 0.0 && since >= 0.0 && since < params_.ramp_s)
+    out.v_W.head<2>() += params_.offset_m / params_.ramp_s;
   return out;
 }
 

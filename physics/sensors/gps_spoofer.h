@@ -12,9 +12,9 @@ namespace boomerang::physics {
 
 struct GpsSpooferParams {
   bool enabled = false;
-  double start_time_s = 0.0;                            // s, >= 0
-  Eigen::Vector2d offset_m = Eigen::Vector2d::Zero();   // east, north, m
-  double ramp_s = 0.0;                                  // s to reach the offset, >= 0 (0: a jump)
+  double start_time_s = 0.0;                           // s, >= 0
+  Eigen::Vector2d offset_m = Eigen::Vector2d::Zero();  // east, north, m
+  double ramp_s = 0.0;                                 // s to reach the offset, >= 0 (0: a jump)
 
   template <class Archive>
   void Serialize(Archive* a) {

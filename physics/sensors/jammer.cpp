@@ -4,7 +4,6 @@
 #include <cstdint>
 #include <stdexcept>
 
-
 namespace boomerang::physics {
 
 Jammer::Jammer(const JammerParams& params) : params_(params) {
@@ -13,8 +12,8 @@ Jammer::Jammer(const JammerParams& params) : params_(params) {
   constexpr double kMaxTimeS = 9.0e9;
   switch_distance2_ = params.switch_on_distance_m * params.switch_on_distance_m;
   start_ns_ = msgs::FromSeconds(params.start_time_s);
-  end_ns_ = params.end_time_s > kMaxTimeS ? std::numeric_limits<std::int64_t>::max()
-                                           : msgs::FromSeconds(params.end_time_s);
+  end_ns_ =
+      params.end_time_s > kMaxTimeS ? std::numeric_limits<std::int64_t>::max() : msgs::FromSeconds(params.end_time_s);
 }
 
 bool Jammer::IsJamming(const Eigen::Vector3d& p_W, msgs::TimeNs t) const {

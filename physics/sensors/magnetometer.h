@@ -6,8 +6,8 @@
 
 #include "physics/truth.h"
 #include "rig/base/msgs/sensors.h"
-#include "rig/base/rng.h"
 #include "rig/base/params.h"
+#include "rig/base/rng.h"
 
 namespace boomerang::physics {
 

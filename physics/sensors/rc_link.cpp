@@ -2,9 +2,7 @@
 
 namespace boomerang::physics {
 
-RcLink::RcLink(const RcLinkParams& params) : params_(params) {
-  ValidateParams("rc_link", params);
-}
+RcLink::RcLink(const RcLinkParams& params) : params_(params) { ValidateParams("rc_link", params); }
 
 msgs::RcFrame RcLink::Sample(const Truth& truth, bool jammed, bool return_home_switch) {
   if (!jammed) held_switch_ = return_home_switch;

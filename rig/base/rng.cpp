@@ -43,9 +43,7 @@ std::uint64_t Mix64(std::uint64_t x) {
   return x ^ (x >> 31);
 }
 
-Rng Rng::Stream(std::uint64_t seed, std::string_view name) {
-  return Rng(Mix64(seed) ^ HashName(name));
-}
+Rng Rng::Stream(std::uint64_t seed, std::string_view name) { return Rng(Mix64(seed) ^ HashName(name)); }
 
 Rng::Rng(std::uint64_t seed) {
   // Seed the four words from SplitMix64, as the xoshiro authors recommend.

@@ -1,7 +1,7 @@
 #include "rig/config/config_node.h"
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -71,7 +71,9 @@ ConfigNode ConfigNode::FromString(const std::string& text, const std::string& na
 }
 
 ConfigNode::ConfigNode(YAML::Node node, std::string file, std::string path)
-    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)),
+    : node_(std::move(node)),
+      file_(std::move(file)),
+      path_(std::move(path)),
       used_(std::make_shared<std::set<std::string>>()),
       overridden_(std::make_shared<std::set<std::string>>()) {}
 
@@ -146,7 +148,8 @@ void ConfigNode::Get(const std::string& key, std::int64_t& out, Range range) {
   if (!n.IsDefined()) return;
   long long v = 0;
   if (!n.IsScalar() || !YAML::convert<long long>::decode(n, v)) {
-    throw MakeError(n, Dotted(key), "expected an integer, got '" + (n.IsScalar() ? n.Scalar() : std::string("a collection")) + "'");
+    throw MakeError(n, Dotted(key),
+                    "expected an integer, got '" + (n.IsScalar() ? n.Scalar() : std::string("a collection")) + "'");
   }
   CheckRange(static_cast<double>(v), range, n, key);
   out = v;

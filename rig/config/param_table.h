@@ -19,7 +19,7 @@ struct ParamRow {
   std::string unit;   // "" for none
   std::string range;  // what the value may be
   std::string value;
-  Range limits;       // a number's (or each element's) range, in the YAML's unit
+  Range limits;  // a number's (or each element's) range, in the YAML's unit
 };
 
 struct ParamRule {

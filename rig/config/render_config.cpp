@@ -32,7 +32,8 @@ void BindWorldParams(ConfigNode& node, render::WorldParams& out) {
   node.GetChoice("type", type, {"generated", "orthophoto"});
   out.type = *ValueOf(render::WorldParams::kTypeNames, type);
   const bool ortho = out.type == render::WorldParams::Type::kOrthophoto;
-  const std::set<std::string> other = ortho ? KeysOf(render::GeneratedWorldParams{}) : KeysOf(render::OrthophotoParams{});
+  const std::set<std::string> other =
+      ortho ? KeysOf(render::GeneratedWorldParams{}) : KeysOf(render::OrthophotoParams{});
   for (const std::string& key : other) {
     if (node.Has(key)) node.Fail(key, std::string("only for type: ") + (ortho ? "generated" : "orthophoto"));
   }

@@ -9,10 +9,10 @@
 #if BOOMERANG_WITH_EGL
 #include "render/camera_model.h"
 #endif
+#include "nav/vision/camera_intrinsics_cv.h"
 #include "rig/config/param_binder.h"
 #include "rig/config/render_config.h"
 #include "rig/rate.h"
-#include "nav/vision/camera_intrinsics_cv.h"
 
 namespace boomerang::rig {
 
@@ -202,9 +202,10 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   ConfigNode root = ConfigNode::LoadFile(path);
   for (const auto& o : overrides) root.ApplyOverride(o);
   // A misspelt top-level key is reported before any file it names is opened.
-  static const char* const kSections[] = {"name", "description", "physics_rate_hz", "duration_s", "seed", "airframe",
-                                          "home", "environment", "sensors", "jammer", "spoofer", "control", "estimator",
-                                          "mission", "nav", "camera", "world", "record", "trials"};
+  static const char* const kSections[] = {"name",     "description", "physics_rate_hz", "duration_s", "seed",
+                                          "airframe", "home",        "environment",     "sensors",    "jammer",
+                                          "spoofer",  "control",     "estimator",       "mission",    "nav",
+                                          "camera",   "world",       "record",          "trials"};
   for (auto it = root.yaml().begin(); it != root.yaml().end(); ++it) {
     const std::string key = it->first.Scalar();
     if (std::find(std::begin(kSections), std::end(kSections), key) == std::end(kSections)) {

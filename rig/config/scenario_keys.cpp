@@ -48,18 +48,22 @@ std::vector<ParamTable> ScenarioKeyTables(Scenario& s, KeyTableMode mode) {
                        "(none)", Range::Any()});
   AddRow(*add("airframe", s.airframe), "file", "a path, relative to the scenario: its keys come first, these on top",
          s.airframe_file.empty() ? "(none)" : s.airframe_file);
-  tables.back().rules.insert(tables.back().rules.begin(),
-                             {"airframe", "a mapping of these keys, or just a path: `airframe: ../airframes/phantom.yaml`"});
+  tables.back().rules.insert(
+      tables.back().rules.begin(),
+      {"airframe", "a mapping of these keys, or just a path: `airframe: ../airframes/phantom.yaml`"});
   add("home", s.home);
   add("environment", s.environment);
   add("sensors", s.sensors);
-  add("jammer", s.jammer)->rules.push_back({"enabled", "giving center_m turns the jammer on unless enabled says otherwise"});
-  add("spoofer", s.spoofer)->rules.push_back({"enabled", "giving offset_m turns the spoofer on unless enabled says otherwise"});
+  add("jammer", s.jammer)
+      ->rules.push_back({"enabled", "giving center_m turns the jammer on unless enabled says otherwise"});
+  add("spoofer", s.spoofer)
+      ->rules.push_back({"enabled", "giving offset_m turns the spoofer on unless enabled says otherwise"});
   ParamTable control;
   control.section = "control";
   std::string profiles;
   for (const std::string& n : nav::GainProfileNames()) profiles += (profiles.empty() ? "" : ", ") + n;
-  control.rows.push_back({"profile", "", "one of: " + profiles + " (the gains the sections below start from, control.md)",
+  control.rows.push_back({"profile", "",
+                          "one of: " + profiles + " (the gains the sections below start from, control.md)",
                           s.gain_profile, Range::Any()});
   tables.push_back(control);
   add("control.stabiliser", s.nav.gains.stabiliser);
@@ -67,10 +71,12 @@ std::vector<ParamTable> ScenarioKeyTables(Scenario& s, KeyTableMode mode) {
   add("estimator", s.nav.estimator);
   add("mission", s.nav.mission);
   add("nav", s.nav);
-  add("camera", s.camera)->rules.push_back(
-      {"file", "the camera file is read first (default ../cameras/imx219_640x480.yaml), the keys here go on top"});
+  add("camera", s.camera)
+      ->rules.push_back(
+          {"file", "the camera file is read first (default ../cameras/imx219_640x480.yaml), the keys here go on top"});
   // A world holds the keys of its type only.
-  const ParamRule world_form{"world", "a mapping of these keys (with `file:` to start from a world YAML), or just a path to one"};
+  const ParamRule world_form{
+      "world", "a mapping of these keys (with `file:` to start from a world YAML), or just a path to one"};
   if (mode == KeyTableMode::kResolved) {
     add("world", s.world)->rules.push_back(world_form);
   } else {

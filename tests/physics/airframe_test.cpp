@@ -23,8 +23,7 @@ TEST_CASE("Airframe: motor mounts follow the PX4 quad X convention", "[physics][
   CHECK_FALSE(FrameLayoutFromName("hexa").has_value());
 }
 
-TEST_CASE("Airframe: the Phantom defaults hover near 0.707 power with thrust-to-weight 2",
-          "[physics][airframe]") {
+TEST_CASE("Airframe: the Phantom defaults hover near 0.707 power with thrust-to-weight 2", "[physics][airframe]") {
   AirframeParams airframe;
   const double g = 9.80665;
   CHECK(ThrustToWeight(airframe, g) == Approx(2.0).epsilon(0.01));

@@ -33,8 +33,7 @@ struct Stats {
 };
 
 // Standard deviation and normalised autocorrelation at `lag` of component `c`.
-Stats Measure(DrydenTurbulence& turbulence, double height_m, double airspeed_mps, int steps,
-              int c, int lag) {
+Stats Measure(DrydenTurbulence& turbulence, double height_m, double airspeed_mps, int steps, int c, int lag) {
   std::vector<double> x(steps);
   for (int k = 0; k < steps; ++k) {
     turbulence.Step(height_m, airspeed_mps);

@@ -1,7 +1,7 @@
 #include "physics/world.h"
 
-#include <catch2/catch.hpp>
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <string>
 
@@ -159,8 +159,8 @@ TEST_CASE("World: each motor's thrust acts at its own arm, exactly (one step fro
     const Eigen::Vector3d w_expected = dt * tau_B.cwiseQuotient(airframe.inertia_kgm2);
     INFO("torque model " << TorqueModelName(model));
     for (int a = 0; a < 3; ++a) CHECK(t.w_WB_B[a] == Approx(w_expected[a]).epsilon(1e-9).margin(1e-15));
-    const Eigen::Vector3d v_expected = dt * (q0 * Eigen::Vector3d(0.0, 0.0, thrust / airframe.mass_kg) -
-                                             Eigen::Vector3d(0.0, 0.0, kG));
+    const Eigen::Vector3d v_expected =
+        dt * (q0 * Eigen::Vector3d(0.0, 0.0, thrust / airframe.mass_kg) - Eigen::Vector3d(0.0, 0.0, kG));
     for (int a = 0; a < 3; ++a) CHECK(t.v_WB[a] == Approx(v_expected[a]).epsilon(1e-9).margin(1e-15));
   }
 }
@@ -268,9 +268,8 @@ TEST_CASE("World: steady wind drags the drone downwind", "[physics][world]") {
 namespace {
 bool SameTruth(const Truth& a, const Truth& b) {
   return a.t == b.t && a.p_WB == b.p_WB && a.q_WB.coeffs() == b.q_WB.coeffs() && a.v_WB == b.v_WB &&
-         a.w_WB_B == b.w_WB_B && a.a_WB == b.a_WB && a.specific_force_B == b.specific_force_B &&
-         a.wind_W == b.wind_W && a.motor_rpm == b.motor_rpm && a.on_ground == b.on_ground &&
-         a.crashed == b.crashed;
+         a.w_WB_B == b.w_WB_B && a.a_WB == b.a_WB && a.specific_force_B == b.specific_force_B && a.wind_W == b.wind_W &&
+         a.motor_rpm == b.motor_rpm && a.on_ground == b.on_ground && a.crashed == b.crashed;
 }
 }  // namespace
 

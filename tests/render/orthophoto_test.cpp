@@ -4,9 +4,9 @@
 #include <filesystem>
 
 #include "render/input_error.h"
-#include "tests/support/skip.h"
 #include "render/world.h"
 #include "test_worlds.h"
+#include "tests/support/skip.h"
 
 using namespace boomerang::render;
 using boomerang::render::testing::TempDir;
@@ -82,7 +82,8 @@ TEST_CASE("Orthophoto input errors name the file", "[render][orthophoto]") {
   WriteOrthoFiles(dir.path(), "badwld", 8, 8, 1.0, false);
   WriteText(dir.File("badwld.pgw"), "1\n0\n0\nminus one\n0\n0\n");
   p.image = dir.File("badwld.png");
-  CHECK(ErrorOf([&] { Orthophoto::Load(p, ""); }) == dir.File("badwld.pgw") + ":4: world file: expected a number, got 'minus one'");
+  CHECK(ErrorOf([&] { Orthophoto::Load(p, ""); }) ==
+        dir.File("badwld.pgw") + ":4: world file: expected a number, got 'minus one'");
   // A relative path not found anywhere lists where it looked.
   p.image = "ground/nowhere/none.jpg";
   CHECK(ErrorOf([&] { Orthophoto::Load(p, dir.path()); }).find("looked in") != std::string::npos);

@@ -21,9 +21,9 @@ using boomerang::render::testing::MakeSyntheticOrtho;
 
 namespace {
 
-const std::vector<Eigen::Vector2d> kDots = {{0, 0},   {6, 4},    {-8, 5},  {10, -6}, {-11, -7},
-                                            {13, 2},  {-3, 9},   {2, -9},  {-14, 1}, {8, 8},
-                                            {-7, -2}, {15, -8},  {-15, 8}, {4, 1.5}, {11.5, 6.5}};
+const std::vector<Eigen::Vector2d> kDots = {{0, 0},   {6, 4},   {-8, 5},  {10, -6}, {-11, -7},
+                                            {13, 2},  {-3, 9},  {2, -9},  {-14, 1}, {8, 8},
+                                            {-7, -2}, {15, -8}, {-15, 8}, {4, 1.5}, {11.5, 6.5}};
 
 Scene SceneAt(const CameraModel& cam, const Eigen::Isometry3d& X_WB, bool distortion = true) {
   Scene s;

@@ -1,10 +1,10 @@
 #include "test_worlds.h"
 
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-#include <unistd.h>
 
 #include <cmath>
 #include <stdexcept>
@@ -87,8 +87,8 @@ void WriteOrthoFiles(const std::string& dir, const std::string& stem, int width,
     for (int x = 0; x < width; ++x) img.at<cv::Vec3b>(y, x) = cv::Vec3b(x % 256, y % 256, (x + y) % 256);
   }
   cv::imwrite(dir + "/" + stem + ".png", img);
-  WriteText(dir + "/" + stem + ".pgw", std::to_string(pixel_size) + "\n0\n0\n" + std::to_string(-pixel_size) +
-                                           "\n500000.5\n4000000.5\n");
+  WriteText(dir + "/" + stem + ".pgw",
+            std::to_string(pixel_size) + "\n0\n0\n" + std::to_string(-pixel_size) + "\n500000.5\n4000000.5\n");
   if (feet) {
     WriteText(dir + "/" + stem + ".prj",
               "PROJCS[\"test\",GEOGCS[\"g\",DATUM[\"d\",SPHEROID[\"s\",6378137,298.257]],PRIMEM[\"Greenwich\",0],"

@@ -34,7 +34,9 @@ TEST_CASE("A world file gives the six affine terms in A, D, B, E, C, F order", "
 TEST_CASE("World file errors name the file and line", "[render][world_file]") {
   CHECK(ErrorOf([] { ParseWorldFile("1\n0\nzero\n-1\n5\n6\n", "bad.wld"); }) ==
         "bad.wld:3: world file: expected a number, got 'zero'");
-  CHECK(ErrorOf([] { ParseWorldFile("1\n0\n0\n-1\n", "short.wld"); }).find("short.wld:4: world file: expected 6 numbers") == 0);
+  CHECK(ErrorOf([] {
+          ParseWorldFile("1\n0\n0\n-1\n", "short.wld");
+        }).find("short.wld:4: world file: expected 6 numbers") == 0);
   CHECK(ErrorOf([] { ParseWorldFile("0\n0\n0\n0\n5\n6\n", "flat.wld"); }).find("zero area") != std::string::npos);
   CHECK(ErrorOf([] { ReadWorldFile("/nonexistent/x.wld"); }) == "/nonexistent/x.wld: cannot open world file");
 }
@@ -58,9 +60,12 @@ TEST_CASE("The WKT's projected unit is found, not the geographic one", "[render]
 }
 
 TEST_CASE("Bad WKT is an input error", "[render][world_file]") {
-  CHECK(ErrorOf([] { ParseWktLinearUnit("PROJCS[\"x\",\nUNIT[\"foot\",0.3048]", "open.wkt"); }).find("open.wkt:2: WKT syntax error") == 0);
-  CHECK(ErrorOf([] { ParseWktLinearUnit("GEOGCS[\"wgs\",UNIT[\"degree\",0.0174]]", "geo.wkt"); }).find("not supported") !=
-        std::string::npos);
+  CHECK(ErrorOf([] {
+          ParseWktLinearUnit("PROJCS[\"x\",\nUNIT[\"foot\",0.3048]", "open.wkt");
+        }).find("open.wkt:2: WKT syntax error") == 0);
+  CHECK(ErrorOf([] {
+          ParseWktLinearUnit("GEOGCS[\"wgs\",UNIT[\"degree\",0.0174]]", "geo.wkt");
+        }).find("not supported") != std::string::npos);
   CHECK(ErrorOf([] { ParseWktLinearUnit("PROJCS[\"x\",UNIT[\"foot\",big]]", "f.wkt"); }).find("bad factor 'big'") !=
         std::string::npos);
 }

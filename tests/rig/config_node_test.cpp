@@ -2,9 +2,9 @@
 
 #include <catch2/catch.hpp>
 
+using boomerang::Range;
 using boomerang::rig::ConfigError;
 using boomerang::rig::ConfigNode;
-using boomerang::Range;
 
 namespace {
 std::string ErrorOf(const std::function<void()>& f) {
@@ -60,10 +60,12 @@ TEST_CASE("ConfigNode errors name file, line and key", "[config]") {
   SECTION("integer expected") {
     auto root = ConfigNode::FromString("rate_hz: 1.5\n", "s.yaml");
     int r = 0;
-    CHECK_THAT(ErrorOf([&] { root.Get("rate_hz", r); }), Catch::Contains("s.yaml:1: key 'rate_hz': expected an integer"));
+    CHECK_THAT(ErrorOf([&] { root.Get("rate_hz", r); }),
+               Catch::Contains("s.yaml:1: key 'rate_hz': expected an integer"));
   }
   SECTION("broken YAML") {
-    CHECK_THAT(ErrorOf([] { ConfigNode::FromString("a: [1, 2\nb: 3\n", "b.yaml"); }), Catch::StartsWith("b.yaml:") && Catch::Contains("YAML syntax error"));
+    CHECK_THAT(ErrorOf([] { ConfigNode::FromString("a: [1, 2\nb: 3\n", "b.yaml"); }),
+               Catch::StartsWith("b.yaml:") && Catch::Contains("YAML syntax error"));
   }
   SECTION("missing file") {
     CHECK(ErrorOf([] { ConfigNode::LoadFile("/nonexistent/x.yaml"); }) == "/nonexistent/x.yaml: cannot open file");
@@ -71,8 +73,9 @@ TEST_CASE("ConfigNode errors name file, line and key", "[config]") {
   SECTION("choice") {
     auto root = ConfigNode::FromString("profile: fancy\n", "s.yaml");
     std::string p = "paper";
-    CHECK(ErrorOf([&] { root.GetChoice("profile", p, {"paper", "tuned"}); }) ==
-          "s.yaml:1: key 'profile': 'fancy' is not one of: paper, tuned");
+    CHECK(ErrorOf([&] {
+            root.GetChoice("profile", p, {"paper", "tuned"});
+          }) == "s.yaml:1: key 'profile': 'fancy' is not one of: paper, tuned");
   }
 }
 

@@ -35,10 +35,11 @@ double Metric(const rig::TrialResult& r, const char* key) {
 void CheckReturnHome(const rig::TrialResult& r) {
   // Reported on success too: the figures the issue asks for, per seed, in the test log.
   WARN(r.scenario << " seed " << r.seed << ": " << r.outcome << ", home_error_m " << r.home_error_m << ", loc_rmse_m "
-                  << r.metrics.value("loc_rmse_m", -1.0) << ", loc_max_error_m " << r.metrics.value("loc_max_error_m", -1.0)
-                  << ", loc_abs_rmse_m " << r.metrics.value("loc_abs_rmse_m", -1.0) << ", fix_rate "
-                  << r.metrics.value("fix_rate", -1.0) << ", time_to_home_s " << r.metrics.value("time_to_home_s", -1.0)
-                  << ", gps_lost_at_m " << r.metrics.value("gps_lost_at_m", -1.0));
+                  << r.metrics.value("loc_rmse_m", -1.0) << ", loc_max_error_m "
+                  << r.metrics.value("loc_max_error_m", -1.0) << ", loc_abs_rmse_m "
+                  << r.metrics.value("loc_abs_rmse_m", -1.0) << ", fix_rate " << r.metrics.value("fix_rate", -1.0)
+                  << ", time_to_home_s " << r.metrics.value("time_to_home_s", -1.0) << ", gps_lost_at_m "
+                  << r.metrics.value("gps_lost_at_m", -1.0));
   INFO("outcome " << r.outcome << " (" << r.outcome_reason << "), metrics " << r.metrics.dump());
   CHECK(r.outcome == "landed");
   CHECK(r.home_error_m <= 3.0);
@@ -55,8 +56,8 @@ void CheckReturnHome(const rig::TrialResult& r) {
 void CheckCameraGolden(const rig::TrialResult& r) {
   const nlohmann::json goldens = testing::LoadCameraGoldens();
   if (!goldens.contains(r.camera_backend)) {
-    WARN("no camera golden for the EGL backend '" << r.camera_backend
-                                                   << "': the state hash is not checked (tools/update-golden.sh adds it)");
+    WARN("no camera golden for the EGL backend '"
+         << r.camera_backend << "': the state hash is not checked (tools/update-golden.sh adds it)");
     return;
   }
   const nlohmann::json& pinned = goldens.at(r.camera_backend);
@@ -75,7 +76,7 @@ TEST_CASE("This EGL backend has camera goldens", "[mission][golden]") {
   const nlohmann::json goldens = testing::LoadCameraGoldens();
   if (!goldens.contains(r.camera_backend)) {
     BOOMERANG_SKIP("no camera golden for the EGL backend '" << r.camera_backend
-                                                             << "': run tools/update-golden.sh to add it");
+                                                            << "': run tools/update-golden.sh to add it");
   }
   for (const char* scenario : testing::kCameraGoldenScenarios) {
     if (testing::NeedsAutzen(scenario) && !HaveAutzen()) continue;
@@ -84,12 +85,12 @@ TEST_CASE("This EGL backend has camera goldens", "[mission][golden]") {
   }
 }
 
-#define RETURN_HOME_AUTZEN(seed)                                                                  \
-  TEST_CASE("return_home_autzen seed " #seed " lands home", "[mission][autzen]") {                \
-    if (!HaveAutzen()) BOOMERANG_SKIP("the Autzen data pack is not on the data search path");    \
-    const rig::TrialResult r = Fly("return_home_autzen", seed);                                   \
-    CheckReturnHome(r);                                                                           \
-    if (seed == 1) CheckCameraGolden(r);                                                          \
+#define RETURN_HOME_AUTZEN(seed)                                                              \
+  TEST_CASE("return_home_autzen seed " #seed " lands home", "[mission][autzen]") {            \
+    if (!HaveAutzen()) BOOMERANG_SKIP("the Autzen data pack is not on the data search path"); \
+    const rig::TrialResult r = Fly("return_home_autzen", seed);                               \
+    CheckReturnHome(r);                                                                       \
+    if (seed == 1) CheckCameraGolden(r);                                                      \
   }
 RETURN_HOME_AUTZEN(1)
 RETURN_HOME_AUTZEN(2)
@@ -97,11 +98,11 @@ RETURN_HOME_AUTZEN(3)
 RETURN_HOME_AUTZEN(4)
 RETURN_HOME_AUTZEN(5)
 
-#define RETURN_HOME_GENERATED(seed)                                                               \
-  TEST_CASE("return_home_generated seed " #seed " lands home", "[mission][generated]") {          \
-    const rig::TrialResult r = Fly("return_home_generated", seed);                                \
-    CheckReturnHome(r);                                                                           \
-    if (seed == 1) CheckCameraGolden(r);                                                          \
+#define RETURN_HOME_GENERATED(seed)                                                      \
+  TEST_CASE("return_home_generated seed " #seed " lands home", "[mission][generated]") { \
+    const rig::TrialResult r = Fly("return_home_generated", seed);                       \
+    CheckReturnHome(r);                                                                  \
+    if (seed == 1) CheckCameraGolden(r);                                                 \
   }
 RETURN_HOME_GENERATED(1)
 RETURN_HOME_GENERATED(2)

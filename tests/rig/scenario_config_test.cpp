@@ -39,7 +39,8 @@ TEST_CASE("The shipped scenarios load", "[scenario]") {
 }
 
 TEST_CASE("Overrides reach the Params", "[scenario]") {
-  const auto s = LoadScenario(kHover, {"environment.wind.speed_mps=7.5", "control.profile=paper", "airframe.mass_kg=1.5"});
+  const auto s =
+      LoadScenario(kHover, {"environment.wind.speed_mps=7.5", "control.profile=paper", "airframe.mass_kg=1.5"});
   CHECK(s.environment.wind.speed_mps == 7.5);
   CHECK(s.gain_profile == "paper");
   CHECK(s.nav.gains.name == "paper");
@@ -67,7 +68,10 @@ TEST_CASE("Scenario errors name the file, the line and the key", "[scenario]") {
   }
   SECTION("a rate that does not divide the physics rate") {
     const auto path = WriteScenario("rate.yaml", "duration_s: 10\nsensors:\n  imu:\n    rate_hz: 300\n");
-    CHECK(ErrorOf(path) == path + ":4: key 'sensors.imu.rate_hz': sensors.imu.rate_hz rate 300 Hz does not divide the physics rate 1000 Hz");
+    CHECK(
+        ErrorOf(path) ==
+        path +
+            ":4: key 'sensors.imu.rate_hz': sensors.imu.rate_hz rate 300 Hz does not divide the physics rate 1000 Hz");
   }
   SECTION("wrong type") {
     const auto path = WriteScenario("type.yaml", "duration_s: long\n");
@@ -77,15 +81,14 @@ TEST_CASE("Scenario errors name the file, the line and the key", "[scenario]") {
     const auto path = WriteScenario("broken.yaml", "duration_s: 10\nmission: {route: [\n");
     CHECK_THAT(ErrorOf(path), Catch::StartsWith(path + ":") && Catch::Contains("YAML syntax error"));
   }
-  SECTION("missing file") {
-    CHECK(ErrorOf("/no/such/scenario.yaml") == "/no/such/scenario.yaml: cannot open file");
-  }
+  SECTION("missing file") { CHECK(ErrorOf("/no/such/scenario.yaml") == "/no/such/scenario.yaml: cannot open file"); }
   SECTION("missing airframe file") {
     const auto path = WriteScenario("no_airframe.yaml", "airframe: {file: nowhere.yaml}\n");
     CHECK_THAT(ErrorOf(path), Catch::EndsWith("nowhere.yaml: cannot open file"));
   }
   SECTION("unknown gain profile") {
-    CHECK_THAT(ErrorOf(kHover, {"control.profile=fancy"}), Catch::Contains("key 'control.profile': 'fancy' is not one of"));
+    CHECK_THAT(ErrorOf(kHover, {"control.profile=fancy"}),
+               Catch::Contains("key 'control.profile': 'fancy' is not one of"));
   }
   SECTION("a waypoint without a position") {
     const auto path = WriteScenario("wp.yaml", "mission:\n  route:\n    - {hold_s: 3}\n");

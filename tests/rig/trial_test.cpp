@@ -108,7 +108,8 @@ TEST_CASE("In a 9 m/s wind the hover lands level within 1.5 s of touchdown", "[t
   for (const rig::TrajectoryRow& row : r.trajectory) {
     if (row.t <= descend_t) continue;
     if (touchdown_t < 0.0 && row.z < rest_z + 0.01 && std::abs(row.vz) < 0.05) touchdown_t = row.t;
-    if (touchdown_t >= 0.0) max_tilt_on_ground = std::max({max_tilt_on_ground, std::abs(row.roll), std::abs(row.pitch)});
+    if (touchdown_t >= 0.0)
+      max_tilt_on_ground = std::max({max_tilt_on_ground, std::abs(row.roll), std::abs(row.pitch)});
   }
   REQUIRE(touchdown_t > 0.0);
   CHECK(landed_t - touchdown_t <= 1.5);

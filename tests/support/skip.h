@@ -9,12 +9,12 @@
 #include <sstream>
 #include <string>
 
-#define BOOMERANG_SKIP(message)                                                        \
-  do {                                                                                 \
-    std::ostringstream boomerang_skip_text;                                            \
-    boomerang_skip_text << message;                                                    \
-    std::cout << "BOOMERANG_SKIPPED: " << boomerang_skip_text.str() << std::endl;      \
-    return;                                                                            \
+#define BOOMERANG_SKIP(message)                                                   \
+  do {                                                                            \
+    std::ostringstream boomerang_skip_text;                                       \
+    boomerang_skip_text << message;                                               \
+    std::cout << "BOOMERANG_SKIPPED: " << boomerang_skip_text.str() << std::endl; \
+    return;                                                                       \
   } while (0)
 
 namespace boomerang::testing {

@@ -99,13 +99,8 @@ Eigen::Isometry3d SolveView(const render::CameraModel& cam, const CalibrationTar
 std::vector<CalibrationViewPlan> DefaultCalibrationPlan() {
   std::vector<CalibrationViewPlan> plan = {
       // Centred: fronto-parallel, then tilted every way (the focal length needs tilt).
-      {0, 0, 0.95, 0, 0, 0},
-      {0, 0, 0.90, 25, 0, 5},
-      {0, 0, 0.90, 25, 90, -5},
-      {0, 0, 0.85, 40, 45, 0},
-      {0, 0, 0.85, 40, 225, 0},
-      {0, 0, 0.70, 30, 135, 45},
-      {0, 0, 0.70, 35, 315, -60},
+      {0, 0, 0.95, 0, 0, 0},    {0, 0, 0.90, 25, 0, 5},    {0, 0, 0.90, 25, 90, -5},   {0, 0, 0.85, 40, 45, 0},
+      {0, 0, 0.85, 40, 225, 0}, {0, 0, 0.70, 30, 135, 45}, {0, 0, 0.70, 35, 315, -60},
   };
   // Edges.
   const double edges[4][2] = {{-1, 0}, {1, 0}, {0, -1}, {0, 1}};

@@ -70,12 +70,12 @@ struct CalibrationTargetParams {
 
 // One planned view: where the board's outline sits and how it is turned.
 struct CalibrationViewPlan {
-  double align_x = 0.0;     // -1 left edge, 0 centred, 1 right edge of the frame
-  double align_y = 0.0;     // -1 top, 0 centred, 1 bottom
-  double size = 0.5;        // outline's larger extent / the frame's (less margins), (0, 1]
-  double view_deg = 0.0;    // angle between the line of sight and the board's normal, [0, 60]
-  double azimuth_deg = 0.0; // direction of that tilt about the line of sight
-  double roll_deg = 0.0;    // the board's rotation in the image
+  double align_x = 0.0;      // -1 left edge, 0 centred, 1 right edge of the frame
+  double align_y = 0.0;      // -1 top, 0 centred, 1 bottom
+  double size = 0.5;         // outline's larger extent / the frame's (less margins), (0, 1]
+  double view_deg = 0.0;     // angle between the line of sight and the board's normal, [0, 60]
+  double azimuth_deg = 0.0;  // direction of that tilt about the line of sight
+  double roll_deg = 0.0;     // the board's rotation in the image
 };
 
 // The fixed plan (23 views): 7 centred, 4 at the edges, 12 in the corners.

@@ -59,8 +59,8 @@ struct PairMetrics {
 struct DetectorResults {
   std::string name;
   bool available = false;
-  std::string unavailable;  // why not, when !available
-  std::string descriptor;   // "own" or "ORB (borrowed)"
+  std::string unavailable;             // why not, when !available
+  std::string descriptor;              // "own" or "ORB (borrowed)"
   std::vector<ImageDetection> images;  // per PairSet image (empty when unavailable)
   std::vector<PairMetrics> pairs;      // per PairSet pair (empty when unavailable)
 };

@@ -6,8 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "rig/base/bad_input.h"
 #include "nav/vision/star_detector.h"
+#include "rig/base/bad_input.h"
 #if BOOMERANG_HAVE_XFEATURES2D
 #include <opencv2/xfeatures2d.hpp>
 #endif
@@ -46,8 +46,8 @@ std::string NameList() {
 std::string BenchDetector::DescriptorName() const { return own_descriptor ? "own" : "ORB (borrowed)"; }
 
 const std::vector<std::string>& DetectorNames() {
-  static const std::vector<std::string> names = {"FAST",  "GFTT",  "SIFT",  "SURF", "MSER", "STAR",
-                                                 "ORB",   "AGAST", "BRISK", "AKAZE", "KAZE", "HARRIS"};
+  static const std::vector<std::string> names = {"FAST", "GFTT",  "SIFT",  "SURF",  "MSER", "STAR",
+                                                 "ORB",  "AGAST", "BRISK", "AKAZE", "KAZE", "HARRIS"};
   return names;
 }
 

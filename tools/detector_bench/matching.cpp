@@ -7,8 +7,8 @@
 #include <opencv2/calib3d.hpp>
 #include <stdexcept>
 
-#include "tools/detector_bench/homography.h"
 #include "nav/mapping/hamming.h"
+#include "tools/detector_bench/homography.h"
 
 namespace boomerang::tools::detector_bench {
 
@@ -67,50 +67,50 @@ std::vector<cv::DMatch> MutualHamming(const cv::Mat& a, const cv::Mat& b) {
     return w;
   };
   const std::vector<std::uint64_t> pa = pack(a), pb = pack(b);
-  return Mutual<int>(a.rows, b.rows, [&](std::vector<int>& rb, std::vector<int>& ra, std::vector<int>& cb,
-                                          std::vector<int>& ca) {
-    HammingRows(pa.data(), pb.data(), a.rows, b.rows, words, rb, ra, cb, ca);
-  });
+  return Mutual<int>(a.rows, b.rows,
+                     [&](std::vector<int>& rb, std::vector<int>& ra, std::vector<int>& cb, std::vector<int>& ca) {
+                       HammingRows(pa.data(), pb.data(), a.rows, b.rows, words, rb, ra, cb, ca);
+                     });
 }
 
 // Squared L2 distances of one row of a to every row of b, with eight independent partial
 // sums (GCC vector extension, then a fixed pairwise order): each lane does the same
 // operations in the same order whatever the instruction set, so the AVX2 build (where
 // the CPU has it) and the baseline SSE2 one give the same bits.
-#define BOOMERANG_L2_ROWS(NAME, ATTR)                                                                      \
-  ATTR void NAME(const cv::Mat& a, const cv::Mat& b, std::vector<float>& rb, std::vector<int>& ra,        \
-                 std::vector<float>& cb, std::vector<int>& ca) {                                          \
-    typedef float v8 __attribute__((vector_size(32)));                                                    \
-    const int n = a.cols;                                                                                 \
-    for (int i = 0; i < a.rows; ++i) {                                                                    \
-      const float* x = a.ptr<float>(i);                                                                   \
-      float best = std::numeric_limits<float>::max();                                                     \
-      int arg = -1;                                                                                       \
-      for (int j = 0; j < b.rows; ++j) {                                                                  \
-        const float* y = b.ptr<float>(j);                                                                 \
-        v8 acc = {0, 0, 0, 0, 0, 0, 0, 0};                                                                \
-        int k = 0;                                                                                        \
-        for (; k + 8 <= n; k += 8) {                                                                      \
-          v8 u, v;                                                                                        \
-          std::memcpy(&u, x + k, sizeof(u));                                                              \
-          std::memcpy(&v, y + k, sizeof(v));                                                              \
-          const v8 e = u - v;                                                                             \
-          acc += e * e;                                                                                   \
-        }                                                                                                 \
-        float d = ((acc[0] + acc[1]) + (acc[2] + acc[3])) + ((acc[4] + acc[5]) + (acc[6] + acc[7]));      \
-        for (; k < n; ++k) d += (x[k] - y[k]) * (x[k] - y[k]);                                            \
-        if (d < best) {                                                                                   \
-          best = d;                                                                                       \
-          arg = j;                                                                                        \
-        }                                                                                                 \
-        if (d < cb[static_cast<std::size_t>(j)]) {                                                        \
-          cb[static_cast<std::size_t>(j)] = d;                                                            \
-          ca[static_cast<std::size_t>(j)] = i;                                                            \
-        }                                                                                                 \
-      }                                                                                                   \
-      rb[static_cast<std::size_t>(i)] = best;                                                             \
-      ra[static_cast<std::size_t>(i)] = arg;                                                              \
-    }                                                                                                     \
+#define BOOMERANG_L2_ROWS(NAME, ATTR)                                                                \
+  ATTR void NAME(const cv::Mat& a, const cv::Mat& b, std::vector<float>& rb, std::vector<int>& ra,   \
+                 std::vector<float>& cb, std::vector<int>& ca) {                                     \
+    typedef float v8 __attribute__((vector_size(32)));                                               \
+    const int n = a.cols;                                                                            \
+    for (int i = 0; i < a.rows; ++i) {                                                               \
+      const float* x = a.ptr<float>(i);                                                              \
+      float best = std::numeric_limits<float>::max();                                                \
+      int arg = -1;                                                                                  \
+      for (int j = 0; j < b.rows; ++j) {                                                             \
+        const float* y = b.ptr<float>(j);                                                            \
+        v8 acc = {0, 0, 0, 0, 0, 0, 0, 0};                                                           \
+        int k = 0;                                                                                   \
+        for (; k + 8 <= n; k += 8) {                                                                 \
+          v8 u, v;                                                                                   \
+          std::memcpy(&u, x + k, sizeof(u));                                                         \
+          std::memcpy(&v, y + k, sizeof(v));                                                         \
+          const v8 e = u - v;                                                                        \
+          acc += e * e;                                                                              \
+        }                                                                                            \
+        float d = ((acc[0] + acc[1]) + (acc[2] + acc[3])) + ((acc[4] + acc[5]) + (acc[6] + acc[7])); \
+        for (; k < n; ++k) d += (x[k] - y[k]) * (x[k] - y[k]);                                       \
+        if (d < best) {                                                                              \
+          best = d;                                                                                  \
+          arg = j;                                                                                   \
+        }                                                                                            \
+        if (d < cb[static_cast<std::size_t>(j)]) {                                                   \
+          cb[static_cast<std::size_t>(j)] = d;                                                       \
+          ca[static_cast<std::size_t>(j)] = i;                                                       \
+        }                                                                                            \
+      }                                                                                              \
+      rb[static_cast<std::size_t>(i)] = best;                                                        \
+      ra[static_cast<std::size_t>(i)] = arg;                                                         \
+    }                                                                                                \
   }
 BOOMERANG_L2_ROWS(L2RowsPlain, )
 #if defined(__x86_64__) || defined(__i386__)
@@ -126,8 +126,10 @@ std::vector<cv::DMatch> MutualL2(const cv::Mat& a_in, const cv::Mat& b_in) {
 #if defined(__x86_64__) || defined(__i386__)
   if (__builtin_cpu_supports("avx2")) rows = &L2RowsAvx2;
 #endif
-  return Mutual<float>(a.rows, b.rows, [&](std::vector<float>& rb, std::vector<int>& ra, std::vector<float>& cb,
-                                            std::vector<int>& ca) { rows(a, b, rb, ra, cb, ca); });
+  return Mutual<float>(a.rows, b.rows,
+                       [&](std::vector<float>& rb, std::vector<int>& ra, std::vector<float>& cb, std::vector<int>& ca) {
+                         rows(a, b, rb, ra, cb, ca);
+                       });
 }
 
 }  // namespace

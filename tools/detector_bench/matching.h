@@ -16,8 +16,8 @@
 #include <opencv2/features2d.hpp>
 #include <vector>
 
-#include "tools/detector_bench/overlap.h"
 #include "rig/base/params.h"
+#include "tools/detector_bench/overlap.h"
 
 namespace boomerang::tools::detector_bench {
 

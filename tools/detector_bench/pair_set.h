@@ -22,8 +22,8 @@
 #include <vector>
 
 #include "render/renderer.h"
-#include "rig/base/rng.h"
 #include "rig/base/params.h"
+#include "rig/base/rng.h"
 
 namespace boomerang::tools::detector_bench {
 
@@ -33,12 +33,12 @@ struct BenchImage {
 };
 
 struct ImagePair {
-  std::string world;      // the world's name ("generated", "autzen", or "external")
-  std::string family;     // one of FamilyNames(), or "external"
-  std::string condition;  // human-readable level, e.g. "45 deg", "x2.00", "overlap 60 %"
-  double value = 0.0;     // the level as a number (deg, factor, %, px, grey levels)
-  int a = 0;              // index of the reference image in PairSet::images
-  int b = 0;              // index of the changed image
+  std::string world;                   // the world's name ("generated", "autzen", or "external")
+  std::string family;                  // one of FamilyNames(), or "external"
+  std::string condition;               // human-readable level, e.g. "45 deg", "x2.00", "overlap 60 %"
+  double value = 0.0;                  // the level as a number (deg, factor, %, px, grey levels)
+  int a = 0;                           // index of the reference image in PairSet::images
+  int b = 0;                           // index of the changed image
   cv::Matx33d H = cv::Matx33d::eye();  // pixels of a -> pixels of b, exact
 };
 
@@ -48,7 +48,7 @@ struct PairSet {
 };
 
 // rotation, scale, translation, tilt, blur, brightness, noise.
-inline const std::vector<std::string> kFamilyNames = {"rotation", "scale", "translation", "tilt",
+inline const std::vector<std::string> kFamilyNames = {"rotation", "scale",      "translation", "tilt",
                                                       "blur",     "brightness", "noise"};
 
 struct PairSetParams {
@@ -85,7 +85,8 @@ struct PairSetParams {
     a->Visit("gaussian_sigmas_px", gaussian_sigmas_px, "px", Range::Above(0, 20));
     a->Visit("motion_blur_px", motion_blur_px, "px", Range::Above(0, 100));
     bool gains_ok = true;
-    for (const auto& [gain, offset] : gain_offsets) gains_ok = gains_ok && gain > 0.0 && gain <= 16.0 && std::abs(offset) <= 255.0;
+    for (const auto& [gain, offset] : gain_offsets)
+      gains_ok = gains_ok && gain > 0.0 && gain <= 16.0 && std::abs(offset) <= 255.0;
     a->Check(gains_ok, "gain_offsets", "gain must be in (0, 16], offset in [-255, 255]");
     a->Visit("noise_sigmas", noise_sigmas, "grey levels", Range::Above(0, 64));
     a->Visit("motion_blur_samples", motion_blur_samples, "", Range::Between(3, 63));

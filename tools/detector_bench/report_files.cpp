@@ -104,10 +104,10 @@ void WriteTableCsv(const std::string& path, const std::vector<TableRow>& rows) {
   for (const TableRow& r : rows) {
     out << r.detector << "," << r.world << "," << r.family << "," << r.pairs << "," << r.images << ","
         << Fixed(r.keypoints, 1) << "," << Fixed(r.tracked_pct, 3) << "," << Fixed(r.chance_pct, 3) << ","
-        << Fixed(r.drift_px, 4) << ","
-        << Fixed(r.repeatability_pct, 3) << "," << Fixed(r.matching_score_pct, 3) << "," << Fixed(r.h_acc_1px_pct, 1)
-        << "," << Fixed(r.h_acc_3px_pct, 1) << "," << Fixed(r.h_acc_5px_pct, 1) << "," << Quote(r.descriptor) << ","
-        << Fixed(r.time_ms, 3) << "," << Fixed(r.cpu_ms, 3) << "," << Quote(r.note) << "\n";
+        << Fixed(r.drift_px, 4) << "," << Fixed(r.repeatability_pct, 3) << "," << Fixed(r.matching_score_pct, 3) << ","
+        << Fixed(r.h_acc_1px_pct, 1) << "," << Fixed(r.h_acc_3px_pct, 1) << "," << Fixed(r.h_acc_5px_pct, 1) << ","
+        << Quote(r.descriptor) << "," << Fixed(r.time_ms, 3) << "," << Fixed(r.cpu_ms, 3) << "," << Quote(r.note)
+        << "\n";
   }
   if (!out) throw std::runtime_error(path + ": write failed");
 }
@@ -127,15 +127,14 @@ void WritePairsCsv(const std::string& path, const PairSet& set, const std::vecto
         std::sort(v.begin(), v.end());
         return v.empty() ? std::nan("") : v[v.size() / 2];
       };
-      out << r.name << "," << p.world << "," << p.family << "," << Quote(p.condition) << "," << Fixed(p.value, 4)
-          << "," << m.keypoints_a << "," << m.keypoints_b << "," << m.tracking.eligible << "," << m.tracking.found
-          << "," << Fixed(m.tracking.TrackedPercent(), 3) << "," << Fixed(m.tracking.chance_pct, 3) << ","
-          << Fixed(m.tracking.MeanDriftPx(), 4) << ","
-          << m.common_a << "," << m.common_b << "," << m.correspondences << "," << Fixed(m.repeatability_pct, 3)
-          << "," << m.matching.common_a << "," << m.matching.common_b << "," << m.matching.matches << ","
-          << m.matching.correct << "," << Fixed(m.matching.ScorePercent(), 3) << "," << m.homography.matches << ","
-          << m.homography.inliers << "," << Fixed(m.homography.corner_error_px, 4) << "," << Fixed(median_ms(p.a), 3)
-          << "," << Fixed(median_ms(p.b), 3) << "\n";
+      out << r.name << "," << p.world << "," << p.family << "," << Quote(p.condition) << "," << Fixed(p.value, 4) << ","
+          << m.keypoints_a << "," << m.keypoints_b << "," << m.tracking.eligible << "," << m.tracking.found << ","
+          << Fixed(m.tracking.TrackedPercent(), 3) << "," << Fixed(m.tracking.chance_pct, 3) << ","
+          << Fixed(m.tracking.MeanDriftPx(), 4) << "," << m.common_a << "," << m.common_b << "," << m.correspondences
+          << "," << Fixed(m.repeatability_pct, 3) << "," << m.matching.common_a << "," << m.matching.common_b << ","
+          << m.matching.matches << "," << m.matching.correct << "," << Fixed(m.matching.ScorePercent(), 3) << ","
+          << m.homography.matches << "," << m.homography.inliers << "," << Fixed(m.homography.corner_error_px, 4) << ","
+          << Fixed(median_ms(p.a), 3) << "," << Fixed(median_ms(p.b), 3) << "\n";
     }
   }
   if (!out) throw std::runtime_error(path + ": write failed");
@@ -212,8 +211,8 @@ void WriteTableMarkdown(const std::string& path, const std::vector<TableRow>& ro
       << " px of the true position, one to one; by chance: the rate a random position would get at the "
          "detector's keypoint density (so tracked % well above it is real). Repeatability and matching score: "
          "overlap error <= "
-      << Fixed(100.0 * info.params.repeatability.max_overlap_error, 0)
-      << " % (regions normalised to " << Fixed(info.params.repeatability.normalised_radius_px, 0)
+      << Fixed(100.0 * info.params.repeatability.max_overlap_error, 0) << " % (regions normalised to "
+      << Fixed(info.params.repeatability.normalised_radius_px, 0)
       << " px), one to one. H acc.: percent of pairs whose RANSAC homography from mutual nearest-neighbour "
          "matches puts the four corners within 1 / 3 / 5 px on average. Times: median over every detect() call, "
          "OpenCV on one thread; CPU: the thread's CPU time, wall: the clock. **Bold**: best four per column.\n\n";
@@ -310,12 +309,18 @@ void WriteTableMarkdown(const std::string& path, const std::vector<TableRow>& ro
   };
   out << "\n## By family and by world\n\nFamily columns: the mean over the worlds; world columns: every family of "
          "that world. **Bold**: best four per column.\n";
-  by("Repeatability (%)", [](const TableRow& r) { return r.repeatability_pct; }, 1, true);
-  by("Tracked features (%)", [](const TableRow& r) { return r.tracked_pct; }, 1, true);
-  by("Drift (px)", [](const TableRow& r) { return r.drift_px; }, 3, false);
-  by("Matching score (%)", [](const TableRow& r) { return r.matching_score_pct; }, 1, true);
-  by("Homography accuracy at 3 px (% of pairs)", [](const TableRow& r) { return r.h_acc_3px_pct; }, 0, true);
-  by("Keypoints", [](const TableRow& r) { return r.keypoints; }, 0, true);
+  by(
+      "Repeatability (%)", [](const TableRow& r) { return r.repeatability_pct; }, 1, true);
+  by(
+      "Tracked features (%)", [](const TableRow& r) { return r.tracked_pct; }, 1, true);
+  by(
+      "Drift (px)", [](const TableRow& r) { return r.drift_px; }, 3, false);
+  by(
+      "Matching score (%)", [](const TableRow& r) { return r.matching_score_pct; }, 1, true);
+  by(
+      "Homography accuracy at 3 px (% of pairs)", [](const TableRow& r) { return r.h_acc_3px_pct; }, 0, true);
+  by(
+      "Keypoints", [](const TableRow& r) { return r.keypoints; }, 0, true);
 
   bool any_unavailable = false;
   for (const TableRow* r : all) any_unavailable = any_unavailable || (r && !r->available);
@@ -347,7 +352,9 @@ nlohmann::json SummaryJson(const PairSet& set, const std::vector<DetectorResults
                  {"time_repeats", info.params.time_repeats}};
   json detectors = json::array();
   for (const DetectorResults& r : results) {
-    json d = {{"name", r.name}, {"available", r.available}, {"descriptor", r.descriptor},
+    json d = {{"name", r.name},
+              {"available", r.available},
+              {"descriptor", r.descriptor},
               {"in_paper_table4", InPaperTable(r.name)}};
     if (!r.available) d["note"] = r.unavailable;
     if (const auto p = PaperTable4(r.name)) {

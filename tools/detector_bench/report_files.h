@@ -15,12 +15,12 @@
 namespace boomerang::tools::detector_bench {
 
 struct ReportInfo {
-  std::string command;                // the command line that made it
-  std::vector<std::string> worlds;    // "name: description"
+  std::string command;              // the command line that made it
+  std::vector<std::string> worlds;  // "name: description"
   cv::Size frame_size;
   BenchParams params;
-  double run_seconds = 0.0;           // wall time of the whole run
-  std::string machine;                // e.g. "2 CPU cores; OpenCV 4.6.0 on 1 thread"
+  double run_seconds = 0.0;  // wall time of the whole run
+  std::string machine;       // e.g. "2 CPU cores; OpenCV 4.6.0 on 1 thread"
 };
 
 // Each throws std::runtime_error when the file cannot be written.

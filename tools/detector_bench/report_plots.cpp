@@ -14,9 +14,9 @@ namespace {
 
 // Twelve distinguishable colours (BGR), one per detector in table order.
 cv::Scalar Colour(std::size_t i) {
-  static const cv::Scalar colours[] = {
-      {180, 119, 31}, {14, 127, 255}, {44, 160, 44},  {40, 39, 214},  {189, 103, 148}, {75, 86, 140},
-      {194, 119, 227}, {127, 127, 127}, {34, 189, 188}, {207, 190, 23}, {0, 0, 0},      {120, 200, 255}};
+  static const cv::Scalar colours[] = {{180, 119, 31},  {14, 127, 255}, {44, 160, 44},   {40, 39, 214},
+                                       {189, 103, 148}, {75, 86, 140},  {194, 119, 227}, {127, 127, 127},
+                                       {34, 189, 188},  {207, 190, 23}, {0, 0, 0},       {120, 200, 255}};
   return colours[i % (sizeof(colours) / sizeof(colours[0]))];
 }
 
@@ -101,8 +101,7 @@ void PlotTimeVsKeypoints(const std::string& path, const std::vector<TableRow>& r
   rig::PlotAxes::Pad(x0, x1, 0.08, 0.5);
   rig::PlotAxes::Pad(y0, y1, 0.08, 0.5);
   rig::PlotAxes axes(canvas, cv::Rect(0, 0, 800, 560), x0, x1, y0, y1);
-  axes.DrawFrame("detection time vs keypoints, all pairs", "log10 of the mean keypoints per frame",
-                 "lg CPU ms");
+  axes.DrawFrame("detection time vs keypoints, all pairs", "log10 of the mean keypoints per frame", "lg CPU ms");
   for (const auto& [i, r] : pts) {
     const double x = std::log10(r->keypoints), y = std::log10(r->cpu_ms);
     axes.Marker(x, y, Colour(i), cv::MARKER_DIAMOND, 12);

@@ -33,10 +33,10 @@ struct TrackingParams {
 };
 
 struct TrackingResult {
-  int eligible = 0;     // first-image keypoints predicted inside the second image
-  int found = 0;        // of those, found again within epsilon
+  int eligible = 0;  // first-image keypoints predicted inside the second image
+  int found = 0;     // of those, found again within epsilon
   double drift_sum_px = 0.0;
-  double chance_pct = 0.0;  // percent found by chance alone at the second image's density
+  double chance_pct = 0.0;                   // percent found by chance alone at the second image's density
   std::vector<std::pair<int, int>> matches;  // (index in a, index in b), ascending in a
   double TrackedPercent() const { return eligible > 0 ? 100.0 * found / eligible : 0.0; }
   // Mean drift of the found ones, px; NaN when none was found.

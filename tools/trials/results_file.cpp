@@ -49,7 +49,8 @@ ResultsRead ReadResults(const std::string& path, bool repair) {
       }
     }
     if (!ok) {
-      if (next < text.size()) throw ResultsFileError(path, line_no, "not a results line (a JSON object with \"trial\")");
+      if (next < text.size())
+        throw ResultsFileError(path, line_no, "not a results line (a JSON object with \"trial\")");
       read.dropped_partial_tail = true;
       break;
     }

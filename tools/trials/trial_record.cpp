@@ -43,8 +43,9 @@ std::optional<Eigen::Vector2d> GpsLostPoint(const std::vector<rig::TrajectoryRow
 }  // namespace
 
 std::string ShellQuote(const std::string& word) {
-  const bool plain = !word.empty() && word.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
-                                                             "0123456789_-./=:,+") == std::string::npos;
+  const bool plain = !word.empty() && word.find_first_not_of(
+                                          "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                          "0123456789_-./=:,+") == std::string::npos;
   if (plain) return word;
   std::string q = "'";
   for (char c : word) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
@@ -86,8 +87,8 @@ nlohmann::ordered_json RunTrialRecord(const TrialsRunId& run, const SampledTrial
     summary.erase("camera_backend");
     summary.erase("scenario_file");
     line["outcome"] = wall_timeout ? std::string("wall_timeout") : r.outcome;
-    line["outcome_reason"] = wall_timeout ? "stopped after " + ExactNumber(o.wall_timeout_s) + " s of wall time"
-                                          : r.outcome_reason;
+    line["outcome_reason"] =
+        wall_timeout ? "stopped after " + ExactNumber(o.wall_timeout_s) + " s of wall time" : r.outcome_reason;
     line["success"] = !wall_timeout && r.outcome == "landed" && r.home_error_m <= o.success_radius_m;
     line["fly_away"] = r.home_error_m > o.fly_away_m;
     line["home_error_m"] = summary["home_error_m"];

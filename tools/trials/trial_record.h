@@ -23,11 +23,12 @@ struct TrialsRunId {
 struct TrialRecordOptions {
   double success_radius_m = 5.0;
   double fly_away_m = 50.0;
-  double wall_timeout_s = 0.0;  // 0: none
+  double wall_timeout_s = 0.0;        // 0: none
   std::string program = "boomerang";  // how the replay command names the executable
 };
 
-nlohmann::ordered_json RunTrialRecord(const TrialsRunId& run, const SampledTrial& trial, const TrialRecordOptions& options);
+nlohmann::ordered_json RunTrialRecord(const TrialsRunId& run, const SampledTrial& trial,
+                                      const TrialRecordOptions& options);
 
 // `boomerang fly ...` that replays the trial bit for bit (shell-quoted).
 std::string ReplayCommand(const TrialsRunId& run, const SampledTrial& trial, const std::string& program);

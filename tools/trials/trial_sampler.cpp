@@ -5,9 +5,9 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "rig/base/rng.h"
 #include "rig/config/config_node.h"
 #include "rig/config/render_config.h"
-#include "rig/base/rng.h"
 
 namespace boomerang::tools::trials {
 
@@ -43,7 +43,8 @@ std::uint64_t TrialSeed(std::uint64_t run_seed, int index) {
   return Mix64(Mix64(run_seed) ^ (0x7472696131ULL + static_cast<std::uint64_t>(index)));
 }
 
-TrialSampler::TrialSampler(TrialsParams params, rig::Scenario base) : params_(std::move(params)), base_(std::move(base)) {
+TrialSampler::TrialSampler(TrialsParams params, rig::Scenario base)
+    : params_(std::move(params)), base_(std::move(base)) {
   bool distance = false, bearing = false;
   for (const TrialVariable& v : params_.vary) {
     distance = distance || v.name == "jammer_distance_m";
@@ -51,7 +52,7 @@ TrialSampler::TrialSampler(TrialsParams params, rig::Scenario base) : params_(st
   }
   if (bearing && !distance && !(base_.jammer.switch_on_distance_m > 0.0)) {
     throw rig::ConfigError(base_.path, 0, "trials.vary.jammer_bearing_deg",
-                      "places the jammer's leg: vary jammer_distance_m too, or set jammer.switch_on_distance_m");
+                           "places the jammer's leg: vary jammer_distance_m too, or set jammer.switch_on_distance_m");
   }
 }
 
@@ -144,7 +145,8 @@ std::vector<std::string> TrialSampler::Overrides(const nlohmann::ordered_json& v
   }
   if (Varies(values, "camera_cx_error_px") || Varies(values, "camera_cy_error_px")) {
     set("camera.calibration_error.principal_point_px", "[" + ExactNumber(Value(values, "camera_cx_error_px", 0.0)) +
-                                                          ", " + ExactNumber(Value(values, "camera_cy_error_px", 0.0)) + "]");
+                                                           ", " +
+                                                           ExactNumber(Value(values, "camera_cy_error_px", 0.0)) + "]");
   }
   number("camera.exposure_gain", "brightness");
   number("camera.contrast", "contrast");

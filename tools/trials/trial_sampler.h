@@ -17,8 +17,8 @@ namespace boomerang::tools::trials {
 struct SampledTrial {
   int index = 0;
   std::uint64_t seed = 0;
-  nlohmann::ordered_json values;        // variable name -> sampled value (number or string)
-  std::vector<std::string> overrides;   // dotted.key=value, in a fixed order
+  nlohmann::ordered_json values;       // variable name -> sampled value (number or string)
+  std::vector<std::string> overrides;  // dotted.key=value, in a fixed order
 };
 
 // The seed of trial `index` in a run seeded `run_seed`.

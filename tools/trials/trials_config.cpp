@@ -10,10 +10,10 @@ namespace boomerang::tools::trials {
 
 const std::vector<std::string>& TrialVariableNames() {
   static const std::vector<std::string> names = {
-      "wind_speed_mps",     "wind_direction_deg", "gust_w20_mps",       "jammer_distance_m",
-      "jammer_bearing_deg", "cruise_altitude_m",  "route_rotation_deg", "sensor_noise_scale",
-      "sensor_bias_scale",  "camera_focal_error", "camera_cx_error_px", "camera_cy_error_px",
-      "brightness",         "contrast",           "world",              "world_seed"};
+      "wind_speed_mps",     "wind_direction_deg", "gust_w20_mps",       "jammer_distance_m", "jammer_bearing_deg",
+      "cruise_altitude_m",  "route_rotation_deg", "sensor_noise_scale", "sensor_bias_scale", "camera_focal_error",
+      "camera_cx_error_px", "camera_cy_error_px", "brightness",         "contrast",          "world",
+      "world_seed"};
   return names;
 }
 
@@ -26,7 +26,8 @@ const char* KeyOf(const std::string& name) {
   if (name == "gust_w20_mps") return "environment.turbulence.w20_mps";
   if (name == "sensor_noise_scale") return "sensors.noise_scale";
   if (name == "sensor_bias_scale") return "sensors.bias_scale";
-  if (name == "camera_cx_error_px" || name == "camera_cy_error_px") return "camera.calibration_error.principal_point_px";
+  if (name == "camera_cx_error_px" || name == "camera_cy_error_px")
+    return "camera.calibration_error.principal_point_px";
   if (name == "brightness") return "camera.exposure_gain";
   if (name == "contrast") return "camera.contrast";
   return nullptr;
@@ -111,8 +112,8 @@ TrialsParams LoadTrialsParams(const std::string& scenario_path, const std::vecto
   }
   vary.Finish();
   if (!p.report_parameter.empty()) {
-    const bool varied = std::any_of(p.vary.begin(), p.vary.end(),
-                                    [&](const TrialVariable& v) { return v.name == p.report_parameter; });
+    const bool varied =
+        std::any_of(p.vary.begin(), p.vary.end(), [&](const TrialVariable& v) { return v.name == p.report_parameter; });
     if (!varied || p.report_parameter == "world") t.Fail("report_parameter", "must name a varied numeric variable");
   }
   t.Finish();

@@ -18,8 +18,12 @@ std::string Duration(double s) {
 }  // namespace
 
 TrialsProgress::TrialsProgress(int total, std::string label, bool enabled)
-    : total_(total), label_(std::move(label)), enabled_(enabled), tty_(isatty(STDERR_FILENO) != 0),
-      start_(std::chrono::steady_clock::now()), last_print_(start_) {
+    : total_(total),
+      label_(std::move(label)),
+      enabled_(enabled),
+      tty_(isatty(STDERR_FILENO) != 0),
+      start_(std::chrono::steady_clock::now()),
+      last_print_(start_) {
   if (enabled_ && !tty_) std::fprintf(stderr, "%s: %d to run\n", label_.c_str(), total_);
 }
 

@@ -94,12 +94,11 @@ void VerticalLine(cv::Mat& canvas, const cv::Rect& inner, const rig::PlotAxes& a
   if (!Inside(inner, {p.x, static_cast<double>(inner.y)})) return;
   const int u = static_cast<int>(std::lround(p.x));
   cv::line(canvas, {u, inner.y + 1}, {u, inner.y + inner.height - 2}, color, 1, cv::LINE_AA);
-  cv::putText(canvas, label, {u + 4, inner.y + inner.height - 12 - 16 * label_row}, kFont, 0.42, color, 1,
-              cv::LINE_AA);
+  cv::putText(canvas, label, {u + 4, inner.y + inner.height - 12 - 16 * label_row}, kFont, 0.42, color, 1, cv::LINE_AA);
 }
 
-void HorizontalLine(cv::Mat& canvas, const cv::Rect& inner, const rig::PlotAxes& axes, double y, const cv::Scalar& color,
-                    const std::string& label) {
+void HorizontalLine(cv::Mat& canvas, const cv::Rect& inner, const rig::PlotAxes& axes, double y,
+                    const cv::Scalar& color, const std::string& label) {
   const cv::Point2d p = axes.ToPixel(0.0, y);
   if (!Inside(inner, {static_cast<double>(inner.x), p.y})) return;
   const int v = static_cast<int>(std::lround(p.y));
@@ -137,7 +136,8 @@ void BoxedLegend(cv::Mat& canvas, const cv::Rect& inner, rig::PlotAxes& axes,
 
 // The orthophoto under the tracks: the part the plot shows, downsampled (area-averaged)
 // to about the plot's scale, then mapped into the plotting rectangle and washed towards white.
-void DrawOrthophoto(cv::Mat& canvas, const cv::Rect& inner, const rig::PlotAxes& axes, const render::Orthophoto& ortho) {
+void DrawOrthophoto(cv::Mat& canvas, const cv::Rect& inner, const rig::PlotAxes& axes,
+                    const render::Orthophoto& ortho) {
   // Plot pixel -> canvas -> world -> orthophoto pixel, as 3x3 homogeneous matrices.
   const cv::Point2d o = axes.ToPixel(0.0, 0.0), ex = axes.ToPixel(1.0, 0.0), ey = axes.ToPixel(0.0, 1.0);
   Eigen::Matrix3d world_to_canvas = Eigen::Matrix3d::Identity();
@@ -234,7 +234,7 @@ void DrawTracks(cv::Mat& canvas, const TrialsReportInput& in) {
 
   int successes = 0, failures = 0, lost = 0;
   const int thickness = in.trials.size() > 50 ? 1 : 2;  // many tracks: thin lines stay readable
-  for (const bool success : {true, false}) {  // failures drawn last, on top
+  for (const bool success : {true, false}) {            // failures drawn last, on top
     for (const TrialsReportTrial& t : in.trials) {
       if (t.success != success) continue;
       (success ? successes : failures) += 1;
@@ -260,9 +260,8 @@ void DrawTracks(cv::Mat& canvas, const TrialsReportInput& in) {
     }
   }
   for (const auto& [x, y] : homes) axes.Marker(x, y, kHome, cv::MARKER_TRIANGLE_UP, 14);
-  std::vector<std::pair<std::string, cv::Scalar>> legend = {
-      {"success (" + std::to_string(successes) + ")", kSuccess},
-      {"failure (" + std::to_string(failures) + ")", kFailure}};
+  std::vector<std::pair<std::string, cv::Scalar>> legend = {{"success (" + std::to_string(successes) + ")", kSuccess},
+                                                            {"failure (" + std::to_string(failures) + ")", kFailure}};
   if (lost > 0) legend.emplace_back("GPS lost (diamond)", kGpsLost);
   legend.emplace_back("home (triangle)", kHome);
   BoxedLegend(canvas, inner, axes, legend);
@@ -301,10 +300,9 @@ void DrawLandings(cv::Mat& canvas, const TrialsReportInput& in) {
       DrawOutcome(canvas, Place(inner, p), success);  // off-panel points sit on the border
     }
   }
-  BoxedLegend(canvas, inner, axes,
-              {{"success", kSuccess},
-               {"failure (cross)", kFailure},
-               {Format("success radius %.1f m", radius), kRadius}});
+  BoxedLegend(
+      canvas, inner, axes,
+      {{"success", kSuccess}, {"failure (cross)", kFailure}, {Format("success radius %.1f m", radius), kRadius}});
   std::string note = std::to_string(dist.size()) + " landings";
   if (off_panel > 0) note += ", " + std::to_string(off_panel) + " off-panel (drawn on the border)";
   if (missing > 0) note += ", " + std::to_string(missing) + " without a landing point";
@@ -373,8 +371,8 @@ void DrawCdf(cv::Mat& canvas, const TrialsReportInput& in, const ErrorStats& s) 
   VerticalLine(canvas, inner, axes, s.r95, kR95, Format("R95 %.2f m", s.r95), 1);
   axes.Polyline(steps, kCdf, 2);
   const auto beyond = std::count_if(s.sorted.begin(), s.sorted.end(), [&](double e) { return e > s.axis_max; });
-  std::string note = std::to_string(s.sorted.size()) + " errors" + Format(", CEP50 %.2f m", s.cep50) +
-                     Format(", R95 %.2f m", s.r95);
+  std::string note =
+      std::to_string(s.sorted.size()) + " errors" + Format(", CEP50 %.2f m", s.cep50) + Format(", R95 %.2f m", s.r95);
   if (beyond > 0) note += ", " + std::to_string(beyond) + Format(" beyond %.1f m", s.axis_max);
   if (s.missing > 0) note += ", " + std::to_string(s.missing) + " without an error (skipped)";
   Caption(canvas, 2, note);

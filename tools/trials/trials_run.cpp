@@ -5,16 +5,16 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <filesystem>
 #include <exception>
+#include <filesystem>
 #include <fstream>
 #include <mutex>
 #include <set>
 #include <sstream>
 #include <thread>
 
-#include "rig/config/scenario_config.h"
 #include "rig/base/rng.h"
+#include "rig/config/scenario_config.h"
 #include "tools/trials/results_file.h"
 #include "tools/trials/trials_config.h"
 #include "tools/trials/trials_progress.h"
@@ -62,12 +62,13 @@ void CheckSameRun(const nlohmann::ordered_json& expected, const nlohmann::ordere
                   bool same_part) {
   for (const char* key : {"scenario_hash", "overrides", "seed"}) {
     if (expected[key] != found[key]) {
-      throw rig::ConfigError(file, 0, key, "belongs to another run (" + found[key].dump() + ", expected " +
-                                          expected[key].dump() + ")");
+      throw rig::ConfigError(
+          file, 0, key, "belongs to another run (" + found[key].dump() + ", expected " + expected[key].dump() + ")");
     }
   }
   if (same_part && expected["part"] != found["part"]) {
-    throw rig::ConfigError(file, 0, "part", "was run as part " + found["part"].dump() + ", not " + expected["part"].dump());
+    throw rig::ConfigError(file, 0, "part",
+                           "was run as part " + found["part"].dump() + ", not " + expected["part"].dump());
   }
 }
 
@@ -86,7 +87,8 @@ std::optional<Eigen::Vector2d> Xy(const nlohmann::ordered_json& l, const char* k
 }
 
 void WriteReport(const std::string& dir, const nlohmann::ordered_json& manifest,
-                 const std::vector<nlohmann::ordered_json>& lines, const TrialsParams& params, const rig::Scenario& base) {
+                 const std::vector<nlohmann::ordered_json>& lines, const TrialsParams& params,
+                 const rig::Scenario& base) {
   TrialsReportInput in;
   in.title = manifest["scenario_name"].get<std::string>() + ": " + std::to_string(lines.size()) + " trials, seed " +
              std::to_string(manifest["seed"].get<std::uint64_t>());
@@ -103,8 +105,8 @@ void WriteReport(const std::string& dir, const nlohmann::ordered_json& manifest,
     t.index = l["trial"].get<int>();
     t.outcome = l.value("outcome", std::string("?"));
     t.success = l.value("success", false);
-    t.home_error_m = l.contains("home_error_m") && l["home_error_m"].is_number() ? l["home_error_m"].get<double>()
-                                                                                  : std::nan("");
+    t.home_error_m =
+        l.contains("home_error_m") && l["home_error_m"].is_number() ? l["home_error_m"].get<double>() : std::nan("");
     t.home_W = Xy(l, "home_W").value_or(Eigen::Vector2d::Zero());
     if (const auto end = Xy(l, "end_W")) t.landing_H = *end - t.home_W;
     if (const auto lost = Xy(l, "gps_lost_W")) t.gps_lost_H = *lost - t.home_W;
@@ -165,7 +167,7 @@ TrialsRunStats RunTrialsPart(const TrialsRunOptions& o, std::vector<nlohmann::or
   TrialsRunStats stats;
   if (fs::exists(results_path) && fs::file_size(results_path) > 0 && !o.resume) {  // never overwrite
     throw rig::ConfigError(results_path, 0, "--resume",
-                      "holds trials already: pass --resume to run only the missing ones, or choose another --out");
+                           "holds trials already: pass --resume to run only the missing ones, or choose another --out");
   }
   const bool have_results = fs::exists(results_path) && fs::file_size(results_path) > 0;
   if (o.resume && (have_results || fs::exists(manifest_path))) {
@@ -302,7 +304,8 @@ int MergeTrials(const std::vector<std::string>& dirs, const std::string& out_dir
       const int i = l["trial"].get<int>();
       auto [it, inserted] = by_trial.emplace(i, l);
       if (!inserted && it->second != l) {
-        throw rig::ConfigError(rpath, 0, "trial", "trial " + std::to_string(i) + " differs from the same trial in another folder");
+        throw rig::ConfigError(rpath, 0, "trial",
+                               "trial " + std::to_string(i) + " differs from the same trial in another folder");
       }
     }
   }

@@ -18,22 +18,22 @@
 namespace boomerang::tools::trials {
 
 struct TrialsRunOptions {
-  TrialsRunId run;            // scenario, its --set overrides, the run seed
-  int trials = 0;             // N, all parts together, >= 1
-  int jobs = 1;               // trials at a time in this process, >= 1
-  int part_index = 0;         // this part runs trials i with i % part_count == part_index
+  TrialsRunId run;     // scenario, its --set overrides, the run seed
+  int trials = 0;      // N, all parts together, >= 1
+  int jobs = 1;        // trials at a time in this process, >= 1
+  int part_index = 0;  // this part runs trials i with i % part_count == part_index
   int part_count = 1;
   std::string out_dir;
-  bool resume = false;        // keep the finished trials in out_dir, run the rest
+  bool resume = false;                // keep the finished trials in out_dir, run the rest
   std::string program = "boomerang";  // for the replay commands
-  bool progress = true;       // on stderr
+  bool progress = true;               // on stderr
   std::string progress_label = "trials";
 };
 
 struct TrialsRunStats {
-  int to_run = 0;       // trials this call ran
-  int kept = 0;         // finished trials found in out_dir (resume)
-  int failures = 0;     // of those it ran
+  int to_run = 0;    // trials this call ran
+  int kept = 0;      // finished trials found in out_dir (resume)
+  int failures = 0;  // of those it ran
   double wall_s = 0.0;
   long peak_rss_kib = 0;
 };

@@ -47,7 +47,7 @@ nlohmann::ordered_json Distribution(const std::vector<nlohmann::ordered_json>& l
 bool Failed(const nlohmann::ordered_json& l) { return !l.value("success", false); }
 double HomeError(const nlohmann::ordered_json& l) {
   return l.contains("home_error_m") && l["home_error_m"].is_number() ? l["home_error_m"].get<double>()
-                                                                      : std::numeric_limits<double>::infinity();
+                                                                     : std::numeric_limits<double>::infinity();
 }
 }  // namespace
 

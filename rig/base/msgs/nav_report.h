@@ -31,15 +31,15 @@ struct NavTelemetry {
   NavState mode = NavState::kIdle;
   Eigen::Vector3d destination_W = Eigen::Vector3d::Zero();  // the mission's target; z = height above take-off
   Eigen::Vector2d home_W = Eigen::Vector2d::Zero();         // the take-off point as the nav believes it
-  bool gps_trusted = false;  // a fix the nav believes (a fix, and not caught spoofing)
-  bool jammed = false;       // the mission has declared the links jammed (or the GPS spoofed)
+  bool gps_trusted = false;                                 // a fix the nav believes (a fix, and not caught spoofing)
+  bool jammed = false;  // the mission has declared the links jammed (or the GPS spoofed)
   NavFrameOrigin frame_origin = NavFrameOrigin::kTakeoff;
 };
 
 // What happened to one camera frame in the nav's vision.
 struct VisionFrameReport {
   TimeNs t = 0;
-  bool flying = false;        // high enough to see the ground
+  bool flying = false;  // high enough to see the ground
   bool gps_good = false;
   int features = 0;
   bool localised = false;     // a map fix was attempted
@@ -47,8 +47,8 @@ struct VisionFrameReport {
   bool fix_fused = false;     // ... and the filter took it (or was reset to it)
   int matches = 0;
   int inliers = 0;
-  std::string reason;         // why the fix was refused, or why the frame went unused
-  bool odometry = false;      // an odometry velocity was fused
+  std::string reason;     // why the fix was refused, or why the frame went unused
+  bool odometry = false;  // an odometry velocity was fused
 };
 
 // Counters of what the error-state filter did with its inputs.
@@ -79,17 +79,17 @@ struct FilterCounters {
 
 // The camera navigation's running totals.
 struct VisionStats {
-  std::int64_t frames = 0;               // frames received
-  std::int64_t frames_flying = 0;        // ... processed, above the front end's least height
-  std::int64_t frames_without_gps = 0;   // ... of those, with no (trusted) GPS
-  std::int64_t fixes_without_gps = 0;    // ... of those, with a map fix the filter took
-  std::int64_t map_fixes = 0;            // accepted map fixes (with or without GPS)
-  std::int64_t map_fixes_refused = 0;    // refused by the localiser's quality test
-  std::int64_t filter_refusals = 0;      // accepted fixes the filter's gate refused
+  std::int64_t frames = 0;              // frames received
+  std::int64_t frames_flying = 0;       // ... processed, above the front end's least height
+  std::int64_t frames_without_gps = 0;  // ... of those, with no (trusted) GPS
+  std::int64_t fixes_without_gps = 0;   // ... of those, with a map fix the filter took
+  std::int64_t map_fixes = 0;           // accepted map fixes (with or without GPS)
+  std::int64_t map_fixes_refused = 0;   // refused by the localiser's quality test
+  std::int64_t filter_refusals = 0;     // accepted fixes the filter's gate refused
   std::int64_t resets = 0;
   std::int64_t odometry_fixes = 0;
-  std::int64_t map_inserts = 0;          // points offered to the map
-  double spoof_detected_at_s = -1.0;     // when the GPS was caught lying, -1 = never
+  std::int64_t map_inserts = 0;       // points offered to the map
+  double spoof_detected_at_s = -1.0;  // when the GPS was caught lying, -1 = never
 };
 
 // The size of the ground map.
@@ -114,7 +114,7 @@ struct NavReport {
   bool has_vision = false;  // the camera's navigation ran (the rest is empty otherwise)
   VisionStats vision;
   MapStats map;
-  std::vector<Eigen::Vector2d> map_points_W;  // every ground-map point, nav frame, cell by cell
+  std::vector<Eigen::Vector2d> map_points_W;               // every ground-map point, nav frame, cell by cell
   NavFrameOrigin frame_origin = NavFrameOrigin::kTakeoff;  // of map_points_W
 };
 

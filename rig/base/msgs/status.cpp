@@ -4,25 +4,38 @@ namespace boomerang::msgs {
 
 const char* ToString(NavState s) {
   switch (s) {
-    case NavState::kIdle: return "idle";
-    case NavState::kTakeoff: return "takeoff";
-    case NavState::kOutbound: return "outbound";
-    case NavState::kHold: return "hold";
-    case NavState::kReturn: return "return";
-    case NavState::kDescend: return "descend";
-    case NavState::kLanded: return "landed";
-    case NavState::kAborted: return "aborted";
+    case NavState::kIdle:
+      return "idle";
+    case NavState::kTakeoff:
+      return "takeoff";
+    case NavState::kOutbound:
+      return "outbound";
+    case NavState::kHold:
+      return "hold";
+    case NavState::kReturn:
+      return "return";
+    case NavState::kDescend:
+      return "descend";
+    case NavState::kLanded:
+      return "landed";
+    case NavState::kAborted:
+      return "aborted";
   }
   return "unknown";
 }
 
 const char* ToString(VehicleState s) {
   switch (s) {
-    case VehicleState::kDisarmed: return "disarmed";
-    case VehicleState::kArmed: return "armed";
-    case VehicleState::kAirborne: return "airborne";
-    case VehicleState::kLanded: return "landed";
-    case VehicleState::kCrashed: return "crashed";
+    case VehicleState::kDisarmed:
+      return "disarmed";
+    case VehicleState::kArmed:
+      return "armed";
+    case VehicleState::kAirborne:
+      return "airborne";
+    case VehicleState::kLanded:
+      return "landed";
+    case VehicleState::kCrashed:
+      return "crashed";
   }
   return "unknown";
 }

@@ -48,10 +48,12 @@ TEST_CASE("Paper profile is Tables 1 and 2 verbatim, per step at 50 Hz", "[gains
   REQUIRE(a.rate_hz == 50.0);
   // The one addition: the PtP D terms are low-passed at 10 Hz (GNSS-fix jumps); the
   // stabiliser's are not (its inputs are the gyro and the IMU-propagated estimate).
-  for (const PidParams* pid : {&a.north_position, &a.north_speed, &a.north_accel, &a.x_position, &a.x_speed, &a.x_accel}) {
+  for (const PidParams* pid :
+       {&a.north_position, &a.north_speed, &a.north_accel, &a.x_position, &a.x_speed, &a.x_accel}) {
     REQUIRE(pid->derivative_lpf_hz == 10.0);
   }
-  for (const PidParams* pid : {&s.roll_rate, &s.pitch_rate, &s.yaw_rate, &s.height_position, &s.height_speed, &s.height_accel}) {
+  for (const PidParams* pid :
+       {&s.roll_rate, &s.pitch_rate, &s.yaw_rate, &s.height_position, &s.height_speed, &s.height_accel}) {
     REQUIRE(pid->derivative_lpf_hz == 0.0);
   }
 }
@@ -76,7 +78,8 @@ TEST_CASE("Paper PtP: a 5 cm estimate jump does not become a tilt-limit kick", "
   };
   PtpAutopilotParams paper = PaperGains().autopilot;
   const double filtered = max_kick(paper);
-  for (PidParams* pid : {&paper.north_position, &paper.north_speed, &paper.north_accel, &paper.x_position, &paper.x_speed, &paper.x_accel}) {
+  for (PidParams* pid : {&paper.north_position, &paper.north_speed, &paper.north_accel, &paper.x_position,
+                         &paper.x_speed, &paper.x_accel}) {
     pid->derivative_lpf_hz = 0.0;
   }
   const double raw = max_kick(paper);

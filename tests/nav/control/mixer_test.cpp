@@ -94,9 +94,9 @@ TEST_CASE("Wrench mixer: a positive torque raises the motors on the side it lift
 TEST_CASE("Additive mixer adds or subtracts by motor position", "[mixer]") {
   const Mixer m;
   const MotorPowers p = m.MixAdditive(0.5, 0.1, 0.0, 0.0);
-  REQUIRE(p == MotorPowers{0.4, 0.6, 0.6, 0.4});  // roll: left (+y) motors up
-  REQUIRE(m.MixAdditive(0.5, 0.0, 0.1, 0.0) == MotorPowers{0.4, 0.6, 0.4, 0.6});  // pitch: rear up
-  REQUIRE(m.MixAdditive(0.5, 0.0, 0.0, 0.1) == MotorPowers{0.4, 0.4, 0.6, 0.6});  // yaw: CW up
+  REQUIRE(p == MotorPowers{0.4, 0.6, 0.6, 0.4});                                     // roll: left (+y) motors up
+  REQUIRE(m.MixAdditive(0.5, 0.0, 0.1, 0.0) == MotorPowers{0.4, 0.6, 0.4, 0.6});     // pitch: rear up
+  REQUIRE(m.MixAdditive(0.5, 0.0, 0.0, 0.1) == MotorPowers{0.4, 0.4, 0.6, 0.6});     // yaw: CW up
   REQUIRE(m.MixAdditive(0.95, 0.1, 0.0, 0.0) == MotorPowers{0.85, 1.0, 1.0, 0.85});  // clamped
   // The additive signs produce torques of the same sign as the command.
   const BodyWrench w = MotorWrench(m.params(), m.MixAdditive(0.7, 0.02, -0.03, 0.04));
@@ -220,8 +220,8 @@ TEST_CASE("The yaw solve started at the last call's root gives the same mix", "[
   for (int n = 0; n < 200; ++n) {
     // A slowly turning command, as from one control step to the next.
     const double s = 0.05 * n;
-    const BodyWrench want{13.5 + 2.0 * std::sin(s), Eigen::Vector3d(0.2 * std::cos(s), -0.15 * std::sin(s),
-                                                                     0.03 * std::sin(0.7 * s))};
+    const BodyWrench want{13.5 + 2.0 * std::sin(s),
+                          Eigen::Vector3d(0.2 * std::cos(s), -0.15 * std::sin(s), 0.03 * std::sin(0.7 * s))};
     const WrenchMix cold = m.MixWrench(want);
     INFO("step " << n);
     REQUIRE_FALSE(cold.yaw_limited);
@@ -244,9 +244,9 @@ TEST_CASE("Saturated wrenches still get the priority solve", "[mixer]") {
   for (TorqueModel model : {TorqueModel::kLinear, TorqueModel::kQuadratic}) {
     const Mixer m(Params(model));
     const double f_max = m.MaxMotorThrust();
-    for (const BodyWrench& want : {BodyWrench{4.0 * f_max - 0.5, Eigen::Vector3d(0.5, -0.3, 0.02)},
-                                   BodyWrench{0.2, Eigen::Vector3d(0.0, 0.0, 0.02)},
-                                   BodyWrench{13.5, Eigen::Vector3d(4.0, -2.0, 0.05)}}) {
+    for (const BodyWrench& want :
+         {BodyWrench{4.0 * f_max - 0.5, Eigen::Vector3d(0.5, -0.3, 0.02)},
+          BodyWrench{0.2, Eigen::Vector3d(0.0, 0.0, 0.02)}, BodyWrench{13.5, Eigen::Vector3d(4.0, -2.0, 0.05)}}) {
       const WrenchMix fast = m.MixWrench(want);
       const WrenchMix full = m.MixWrenchPrioritised(want);
       REQUIRE(fast.power == full.power);
@@ -262,8 +262,8 @@ TEST_CASE("At the roll/pitch limit the fast path's check agrees with the priorit
   // the limit, where that decision can go either way by an ulp, both must still agree.
   for (TorqueModel model : {TorqueModel::kLinear, TorqueModel::kQuadratic}) {
     const Mixer m(Params(model));
-    for (const Eigen::Vector3d& dir : {Eigen::Vector3d(1.0, 0.0, 0.0), Eigen::Vector3d(0.6, -0.8, 0.0),
-                                       Eigen::Vector3d(-0.3, 0.95, 0.0)}) {
+    for (const Eigen::Vector3d& dir :
+         {Eigen::Vector3d(1.0, 0.0, 0.0), Eigen::Vector3d(0.6, -0.8, 0.0), Eigen::Vector3d(-0.3, 0.95, 0.0)}) {
       auto wrench = [&](double s) { return BodyWrench{13.5, s * dir + Eigen::Vector3d(0.0, 0.0, 0.01)}; };
       double lo = 0.0, hi = 100.0;  // k = 1 at lo, < 1 at hi
       for (int it = 0; it < 200 && std::nextafter(lo, hi) < hi; ++it) {

@@ -80,8 +80,8 @@ TEST_CASE("Output clamp and integral anti-windup", "[pid]") {
   p.integral_limit = 1.5;
   Pid pid(p);
   for (int i = 0; i < 100; ++i) pid.Update(1.0, 0.01);
-  REQUIRE(pid.output() == 2.0);        // clamped
-  REQUIRE(pid.i_term() == 1.5);        // held at the limit, not 100
+  REQUIRE(pid.output() == 2.0);  // clamped
+  REQUIRE(pid.i_term() == 1.5);  // held at the limit, not 100
   // No wind-up: one step of opposite error moves the I term straight away.
   pid.Update(-1.0, 0.01);
   REQUIRE_THAT(pid.i_term(), WithinAbs(0.5, 1e-12));

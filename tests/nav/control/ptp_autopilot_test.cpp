@@ -92,7 +92,8 @@ Flight FlyPointMass(const PtpAutopilotParams& params, const Eigen::Vector2d& goa
 
 TEST_CASE("AccelToTilt is exact for level flight at any heading", "[ptp]") {
   for (double yaw : {0.0, 0.7, std::numbers::pi / 2.0, -2.5}) {
-    for (const Eigen::Vector2d& a : {Eigen::Vector2d(2.0, 0.0), Eigen::Vector2d(-1.0, 3.0), Eigen::Vector2d(0.5, -4.0)}) {
+    for (const Eigen::Vector2d& a :
+         {Eigen::Vector2d(2.0, 0.0), Eigen::Vector2d(-1.0, 3.0), Eigen::Vector2d(0.5, -4.0)}) {
       double roll = 0.0, pitch = 0.0;
       AccelToTilt(a, yaw, &roll, &pitch);
       const Eigen::Vector2d back = TiltToAccel(roll, pitch, yaw);
@@ -237,7 +238,7 @@ TEST_CASE("Paper PtP and stabiliser on the rigid-body model reach a 100 m step",
     if ((model.p_W_ - Eigen::Vector3d(100, 0, 0)).norm() > 1.0) within = k * 1e-3;
   }
   INFO("overshoot " << overshoot << " m, within 1 m after " << within << " s, height error " << max_height_error);
-  REQUIRE(overshoot < 5.0);   // measured 0.9 m
-  REQUIRE(within < 50.0);     // measured 36 s
+  REQUIRE(overshoot < 5.0);  // measured 0.9 m
+  REQUIRE(within < 50.0);    // measured 36 s
   REQUIRE(max_height_error < 1.0);
 }

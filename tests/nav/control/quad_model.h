@@ -46,8 +46,8 @@ class QuadModel {
     const Eigen::Matrix3d R = q_.toRotationMatrix();
     const Eigen::Vector3d a = R * Eigen::Vector3d(0, 0, thrust / p_.mass_kg) - Eigen::Vector3d(0, 0, p_.gravity);
     const Eigen::Vector3d& J = p_.inertia;
-    const Eigen::Vector3d w_dot = (torque - w_.cross(Eigen::Vector3d(J.x() * w_.x(), J.y() * w_.y(), J.z() * w_.z())))
-                                      .cwiseQuotient(J);
+    const Eigen::Vector3d w_dot =
+        (torque - w_.cross(Eigen::Vector3d(J.x() * w_.x(), J.y() * w_.y(), J.z() * w_.z()))).cwiseQuotient(J);
     v_ += a * dt;
     p_W_ += v_ * dt;
     w_ += w_dot * dt;

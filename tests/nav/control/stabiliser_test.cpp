@@ -24,10 +24,10 @@ msgs::NavEstimate Level(double yaw = 0.0) {
 }
 
 struct StepResult {
-  double overshoot = 0.0;       // fraction of the step beyond it
-  double settle_s = 0.0;        // last time outside the band, after the step
-  double max_after = 0.0;       // largest |error| / step from check_after_s on
-  double height_change_m = 0.0; // at the end
+  double overshoot = 0.0;        // fraction of the step beyond it
+  double settle_s = 0.0;         // last time outside the band, after the step
+  double max_after = 0.0;        // largest |error| / step from check_after_s on
+  double height_change_m = 0.0;  // at the end
 };
 
 // Hover 1 s, then step one command; the stabiliser runs at its rate on a 1 kHz model.
@@ -127,7 +127,8 @@ TEST_CASE("Tilt compensation raises the collective by 1/cos(tilt)", "[stabiliser
   msgs::AttitudeHeightCommand cmd;
   cmd.roll = 20.0 * kDeg;
   stab.Update(est, cmd, 0);
-  REQUIRE_THAT(stab.debug().thrust_n, WithinAbs(stab.mixer().UniformThrust(p.hover_power) / std::cos(20.0 * kDeg), 1e-9));
+  REQUIRE_THAT(stab.debug().thrust_n,
+               WithinAbs(stab.mixer().UniformThrust(p.hover_power) / std::cos(20.0 * kDeg), 1e-9));
 }
 
 TEST_CASE("The command's thrust cap limits the collective of both mixers", "[stabiliser]") {
@@ -216,8 +217,8 @@ TEST_CASE("Tuned stabiliser settles a 10 deg roll step within 1 s without oscill
   const StepResult r = RunStep(TunedGains().stabiliser, Axis::kRoll, 10.0 * kDeg, 4.0);
   INFO("overshoot " << r.overshoot << " settle " << r.settle_s << " s");
   REQUIRE(r.overshoot < 0.02);
-  REQUIRE(r.settle_s < 0.6);       // inside 5 % (measured 0.42 s)
-  REQUIRE(r.max_after < 0.01);  // from 1 s on it stays inside 1 %
+  REQUIRE(r.settle_s < 0.6);                    // inside 5 % (measured 0.42 s)
+  REQUIRE(r.max_after < 0.01);                  // from 1 s on it stays inside 1 %
   REQUIRE(std::abs(r.height_change_m) < 0.05);  // tilt compensation keeps the height
 }
 
@@ -238,9 +239,9 @@ TEST_CASE("Paper stabiliser on the same model: stable, about 1 s, height sags", 
   // no tilt compensation and a slow height cascade a 10 deg tilt costs height.
   const StepResult r = RunStep(PaperGains().stabiliser, Axis::kRoll, 10.0 * kDeg, 6.0, 2.0);
   INFO("overshoot " << r.overshoot << " settle " << r.settle_s << " s, height " << r.height_change_m);
-  REQUIRE(r.overshoot < 0.05);     // measured 0.7 %
-  REQUIRE(r.settle_s < 2.0);       // measured 1.05 s
-  REQUIRE(r.max_after < 0.03);  // from 2 s on, inside 3 %
+  REQUIRE(r.overshoot < 0.05);        // measured 0.7 %
+  REQUIRE(r.settle_s < 2.0);          // measured 1.05 s
+  REQUIRE(r.max_after < 0.03);        // from 2 s on, inside 3 %
   REQUIRE(r.height_change_m < -0.2);  // measured -0.65 m after 6 s
   const StepResult h = RunStep(PaperGains().stabiliser, Axis::kHeight, 2.0, 30.0);
   INFO("height overshoot " << h.overshoot << " settle " << h.settle_s);

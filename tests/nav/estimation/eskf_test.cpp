@@ -61,18 +61,21 @@ TEST_CASE("ESKF at rest for 60 s holds attitude, heading and position", "[eskf]"
   Schedule sc;
   sc.t_end_s = 61.0;
   double max_tilt = 0.0, max_yaw = 0.0, max_pos = 0.0, max_z = 0.0;
-  RunSchedule(f, sim, sc, [&](msgs::TimeNs t) {
-    if (t < msgs::FromSeconds(10.0)) return;  // let the GPS settle the initial position
-    const TruthSample truth = sim.Truth(t);
-    if (t >= msgs::FromSeconds(30.0)) {  // the attitude after the levelling transient
-      max_tilt = std::max(max_tilt, TiltError(f.q_WB(), truth.q_WB));
-      max_yaw = std::max(max_yaw, std::abs(YawError(f.q_WB(), truth.q_WB)));
-    }
-    max_pos = std::max(max_pos, (f.p_W() - truth.p_W).head<2>().norm());
-    max_z = std::max(max_z, std::abs(f.p_W().z() - truth.p_W.z()));
-  }, FuseGps);
-  INFO("tilt " << max_tilt / kDeg << " deg, yaw " << max_yaw / kDeg << " deg, horizontal " << max_pos
-                << " m, vertical " << max_z << " m");
+  RunSchedule(
+      f, sim, sc,
+      [&](msgs::TimeNs t) {
+        if (t < msgs::FromSeconds(10.0)) return;  // let the GPS settle the initial position
+        const TruthSample truth = sim.Truth(t);
+        if (t >= msgs::FromSeconds(30.0)) {  // the attitude after the levelling transient
+          max_tilt = std::max(max_tilt, TiltError(f.q_WB(), truth.q_WB));
+          max_yaw = std::max(max_yaw, std::abs(YawError(f.q_WB(), truth.q_WB)));
+        }
+        max_pos = std::max(max_pos, (f.p_W() - truth.p_W).head<2>().norm());
+        max_z = std::max(max_z, std::abs(f.p_W().z() - truth.p_W.z()));
+      },
+      FuseGps);
+  INFO("tilt " << max_tilt / kDeg << " deg, yaw " << max_yaw / kDeg << " deg, horizontal " << max_pos << " m, vertical "
+               << max_z << " m");
   CHECK(max_tilt < 0.5 * kDeg);
   CHECK(max_yaw < 2.0 * kDeg);
   CHECK(max_pos < 1.0);
@@ -139,13 +142,16 @@ TEST_CASE("ESKF on a circle with delayed GPS: position RMSE below the GPS noise"
   sc.gps_latency_s = 0.15;  // the fix describes the vehicle 150 ms before it arrives
   double sum_sq = 0.0, sum_sq_v = 0.0;
   int n = 0;
-  RunSchedule(f, sim, sc, [&](msgs::TimeNs t) {
-    if (t < msgs::FromSeconds(10.0) || t % msgs::FromSeconds(0.1) != 0) return;
-    const TruthSample truth = sim.Truth(t);
-    sum_sq += (f.p_W() - truth.p_W).head<2>().squaredNorm();
-    sum_sq_v += (f.v_W() - truth.v_W).head<2>().squaredNorm();
-    ++n;
-  }, FuseGps);
+  RunSchedule(
+      f, sim, sc,
+      [&](msgs::TimeNs t) {
+        if (t < msgs::FromSeconds(10.0) || t % msgs::FromSeconds(0.1) != 0) return;
+        const TruthSample truth = sim.Truth(t);
+        sum_sq += (f.p_W() - truth.p_W).head<2>().squaredNorm();
+        sum_sq_v += (f.v_W() - truth.v_W).head<2>().squaredNorm();
+        ++n;
+      },
+      FuseGps);
   const double rmse = std::sqrt(sum_sq / n);
   const double rmse_v = std::sqrt(sum_sq_v / n);
   INFO("horizontal RMSE " << rmse << " m, velocity RMSE " << rmse_v << " m/s");
@@ -195,8 +201,8 @@ TEST_CASE("ESKF GPS-bias state takes a slow GPS wander that the velocity does no
   const WanderRun off_still = FlyThroughGpsWander(0.0, Eigen::Vector2d::Zero(), t_end);
   const double moved_on = (on.error - on_still.error).norm();
   const double moved_off = (off.error - off_still.error).norm();
-  INFO("the 3 m wander moved the estimate " << moved_on << " m with the state, " << moved_off
-                                            << " m without; bias " << on.bias.transpose());
+  INFO("the 3 m wander moved the estimate " << moved_on << " m with the state, " << moved_off << " m without; bias "
+                                            << on.bias.transpose());
   CHECK(moved_off > 0.6 * wander.norm());  // the white model follows the GPS away
   CHECK(moved_on < 0.15 * wander.norm());
   CHECK((on.bias - on_still.bias - wander).norm() < 0.15 * wander.norm());
@@ -229,14 +235,17 @@ TEST_CASE("ESKF places a delayed GPS fix at its t_sample", "[eskf]") {
     sc.gps_latency_s = 0.3;
     double sum_sq = 0.0;
     int n = 0;
-    RunSchedule(f, sim, sc, [&](msgs::TimeNs t) {
-      if (t < msgs::FromSeconds(10.0) || t % msgs::FromSeconds(0.1) != 0) return;
-      sum_sq += (f.p_W() - sim.Truth(t).p_W).head<2>().squaredNorm();
-      ++n;
-    }, [&](msgs::GpsFix& fix, Eskf& filter) {
-      if (stamp_at_arrival) fix.t_sample = filter.time();
-      filter.UpdateGps(fix);
-    });
+    RunSchedule(
+        f, sim, sc,
+        [&](msgs::TimeNs t) {
+          if (t < msgs::FromSeconds(10.0) || t % msgs::FromSeconds(0.1) != 0) return;
+          sum_sq += (f.p_W() - sim.Truth(t).p_W).head<2>().squaredNorm();
+          ++n;
+        },
+        [&](msgs::GpsFix& fix, Eskf& filter) {
+          if (stamp_at_arrival) fix.t_sample = filter.time();
+          filter.UpdateGps(fix);
+        });
     return std::sqrt(sum_sq / n);
   };
   const double placed = rmse(false, true);
@@ -258,17 +267,20 @@ TEST_CASE("ESKF rejects and counts a 50 m GPS outlier", "[eskf]") {
   std::int64_t rejected_before = -1;
   GpsUpdateResult outlier_result;
   double error_after = 0.0;
-  RunSchedule(f, sim, sc, [&](msgs::TimeNs t) {
-    if (t > t_outlier) error_after = std::max(error_after, (f.p_W() - sim.Truth(t).p_W).norm());
-  }, [&](msgs::GpsFix& fix, Eskf& filter) {
-    if (fix.t_sample == t_outlier) {
-      fix.p_W.x() += 50.0;
-      rejected_before = filter.counters().gps_position_rejected;
-      outlier_result = filter.UpdateGps(fix);
-    } else {
-      filter.UpdateGps(fix);
-    }
-  });
+  RunSchedule(
+      f, sim, sc,
+      [&](msgs::TimeNs t) {
+        if (t > t_outlier) error_after = std::max(error_after, (f.p_W() - sim.Truth(t).p_W).norm());
+      },
+      [&](msgs::GpsFix& fix, Eskf& filter) {
+        if (fix.t_sample == t_outlier) {
+          fix.p_W.x() += 50.0;
+          rejected_before = filter.counters().gps_position_rejected;
+          outlier_result = filter.UpdateGps(fix);
+        } else {
+          filter.UpdateGps(fix);
+        }
+      });
   REQUIRE(rejected_before >= 0);
   CHECK(outlier_result.position == UpdateStatus::kRejected);
   CHECK(outlier_result.velocity == UpdateStatus::kAccepted);  // the velocity was fine
@@ -290,9 +302,8 @@ TEST_CASE("ESKF resets to GPS after persistent rejections", "[eskf]") {
   Schedule sc;
   sc.t_end_s = 3.0;
   std::vector<UpdateStatus> statuses;
-  RunSchedule(f, sim, sc, NoStep, [&](msgs::GpsFix& fix, Eskf& filter) {
-    statuses.push_back(filter.UpdateGps(fix).position);
-  });
+  RunSchedule(f, sim, sc, NoStep,
+              [&](msgs::GpsFix& fix, Eskf& filter) { statuses.push_back(filter.UpdateGps(fix).position); });
   REQUIRE(statuses.size() >= 8);
   for (int i = 0; i < 4; ++i) CHECK(statuses[static_cast<std::size_t>(i)] == UpdateStatus::kRejected);
   CHECK(statuses[4] == UpdateStatus::kReset);
@@ -316,24 +327,27 @@ TEST_CASE("ESKF dead reckoning without GPS: error grows but stays within 3 sigma
     sc.t_end_s = 55.0;
     sc.gps_off_after_s = 35.0;
     double sigma_at_loss = 0.0, sigma_end = 0.0, error_at_loss = 0.0, error_end = 0.0;
-    RunSchedule(f, sim, sc, [&](msgs::TimeNs t) {
-      if (t % msgs::kNsPerSecond != 0) return;
-      const Eigen::Vector2d e = (f.p_W() - sim.Truth(t).p_W).head<2>();
-      const Eigen::Matrix2d P = f.covariance().block<2, 2>(Eskf::kP, Eskf::kP);
-      if (t == msgs::FromSeconds(35.0)) {
-        sigma_at_loss = f.HorizontalSigma();
-        error_at_loss = e.norm();
-      }
-      if (t > msgs::FromSeconds(35.0)) {
-        for (int i = 0; i < 2; ++i) inside += std::abs(e(i)) < 3.0 * std::sqrt(P(i, i)) ? 1 : 0;
-        total += 2;
-        nees_sum += e.dot(P.ldlt().solve(e));
-      }
-      sigma_end = f.HorizontalSigma();
-      error_end = e.norm();
-    }, FuseGps);
-    INFO("seed " << seed << ": sigma " << sigma_at_loss << " -> " << sigma_end << ", error " << error_at_loss
-                 << " -> " << error_end);
+    RunSchedule(
+        f, sim, sc,
+        [&](msgs::TimeNs t) {
+          if (t % msgs::kNsPerSecond != 0) return;
+          const Eigen::Vector2d e = (f.p_W() - sim.Truth(t).p_W).head<2>();
+          const Eigen::Matrix2d P = f.covariance().block<2, 2>(Eskf::kP, Eskf::kP);
+          if (t == msgs::FromSeconds(35.0)) {
+            sigma_at_loss = f.HorizontalSigma();
+            error_at_loss = e.norm();
+          }
+          if (t > msgs::FromSeconds(35.0)) {
+            for (int i = 0; i < 2; ++i) inside += std::abs(e(i)) < 3.0 * std::sqrt(P(i, i)) ? 1 : 0;
+            total += 2;
+            nees_sum += e.dot(P.ldlt().solve(e));
+          }
+          sigma_end = f.HorizontalSigma();
+          error_end = e.norm();
+        },
+        FuseGps);
+    INFO("seed " << seed << ": sigma " << sigma_at_loss << " -> " << sigma_end << ", error " << error_at_loss << " -> "
+                 << error_end);
     CHECK(sigma_end > 3.0 * sigma_at_loss);  // the covariance grows with dead reckoning
     CHECK(error_end > error_at_loss);        // and so does the error
     CHECK(f.Estimate().position_valid == (sigma_end <= f.params().position_valid_sigma_m));
@@ -440,8 +454,8 @@ TEST_CASE("ESKF is deterministic: same inputs give a bit-identical estimate", "[
     RunSchedule(f, sim, sc, NoStep, FuseGps);
     std::vector<double> out(f.covariance().data(), f.covariance().data() + Eskf::kN * Eskf::kN);
     const msgs::NavEstimate e = f.Estimate();
-    for (double x : {e.p_WB.x(), e.p_WB.y(), e.p_WB.z(), e.v_WB.x(), e.v_WB.y(), e.v_WB.z(), e.q_WB.w(),
-                     e.q_WB.x(), e.q_WB.y(), e.q_WB.z(), e.a_WB.x(), e.w_WB_B.z(), f.baro_bias()})
+    for (double x : {e.p_WB.x(), e.p_WB.y(), e.p_WB.z(), e.v_WB.x(), e.v_WB.y(), e.v_WB.z(), e.q_WB.w(), e.q_WB.x(),
+                     e.q_WB.y(), e.q_WB.z(), e.a_WB.x(), e.w_WB_B.z(), f.baro_bias()})
       out.push_back(x);
     return out;
   };
@@ -518,7 +532,8 @@ Eskf Touchdown(bool flag_clipping, double after_s) {
 }
 }  // namespace
 
-TEST_CASE("ESKF widens the velocity along a clipped accelerometer axis so the baro corrects a touchdown at once", "[eskf]") {
+TEST_CASE("ESKF widens the velocity along a clipped accelerometer axis so the baro corrects a touchdown at once",
+          "[eskf]") {
   const Eskf flagged = Touchdown(true, 0.5);
   CHECK(flagged.counters().accel_clipped_steps == 1);
   CHECK(flagged.counters().baro_rejected == 0);

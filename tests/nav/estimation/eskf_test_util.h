@@ -66,7 +66,7 @@ struct Schedule {
   double mag_period_s = 0.02;   // <= 0: off
   double baro_period_s = 0.02;  // <= 0: off
   double baro_sigma_m = 0.3;
-  double gps_period_s = 0.2;    // <= 0: off
+  double gps_period_s = 0.2;  // <= 0: off
   double gps_latency_s = 0.0;
   double gps_off_after_s = std::numeric_limits<double>::infinity();
 };
@@ -81,7 +81,7 @@ void RunSchedule(Eskf& f, SensorSim& sim, const Schedule& sc, OnStep&& on_step, 
   const msgs::TimeNs gps_p = msgs::FromSeconds(sc.gps_period_s);
   const msgs::TimeNs latency = msgs::FromSeconds(sc.gps_latency_s);
   const msgs::TimeNs gps_off = std::isfinite(sc.gps_off_after_s) ? msgs::FromSeconds(sc.gps_off_after_s)
-                                                                   : std::numeric_limits<msgs::TimeNs>::max();
+                                                                 : std::numeric_limits<msgs::TimeNs>::max();
   const msgs::TimeNs t_end = msgs::FromSeconds(sc.t_end_s);
   for (msgs::TimeNs t = f.time() + dt; t <= t_end; t += dt) {
     f.Predict(sim.Imu(t));

@@ -137,9 +137,9 @@ TEST_CASE("Estimator initialises without a magnetometer after the timeout", "[es
   CHECK_FALSE(est.initialized());
   FeedUntil(est, sim, t, p.init_duration_s + p.init_mag_timeout_s + 0.01, feed, [](msgs::TimeNs) {});
   REQUIRE(est.initialized());
-  const double yaw_var_W = (est.eskf().q_WB().toRotationMatrix().row(2) *
-                            est.eskf().covariance().block<3, 3>(Eskf::kTheta, Eskf::kTheta) *
-                            est.eskf().q_WB().toRotationMatrix().row(2).transpose())(0);
+  const double yaw_var_W =
+      (est.eskf().q_WB().toRotationMatrix().row(2) * est.eskf().covariance().block<3, 3>(Eskf::kTheta, Eskf::kTheta) *
+       est.eskf().q_WB().toRotationMatrix().row(2).transpose())(0);
   CHECK(std::sqrt(yaw_var_W) == Approx(kPi).epsilon(0.01));
 }
 

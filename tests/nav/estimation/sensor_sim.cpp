@@ -72,8 +72,7 @@ Eigen::Vector3d SensorSim::Noise3(Rng& rng, double sigma) {
 
 Eigen::Vector3d SensorSim::MagField_W() const {
   const double d = params_.mag_declination_rad, i = params_.mag_inclination_rad;
-  return params_.mag_strength_t *
-         Eigen::Vector3d(std::cos(i) * std::sin(d), std::cos(i) * std::cos(d), -std::sin(i));
+  return params_.mag_strength_t * Eigen::Vector3d(std::cos(i) * std::sin(d), std::cos(i) * std::cos(d), -std::sin(i));
 }
 
 msgs::ImuSample SensorSim::Imu(msgs::TimeNs t) {

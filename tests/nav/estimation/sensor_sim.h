@@ -31,8 +31,8 @@ Eigen::Quaterniond FromEuler(double roll, double pitch, double yaw);
 
 struct SensorSimParams {
   double gravity_mps2 = 9.80665;
-  double accel_noise_density = 0.01;      // m/s^2/sqrt(Hz)
-  double gyro_noise_density = 5.0e-4;     // rad/s/sqrt(Hz)
+  double accel_noise_density = 0.01;   // m/s^2/sqrt(Hz)
+  double gyro_noise_density = 5.0e-4;  // rad/s/sqrt(Hz)
   double imu_rate_hz = 1000.0;
   Eigen::Vector3d accel_bias = Eigen::Vector3d::Zero();
   Eigen::Vector3d gyro_bias = Eigen::Vector3d::Zero();
@@ -40,7 +40,7 @@ struct SensorSimParams {
   double mag_inclination_rad = 0.0;
   double mag_strength_t = 50e-6;
   double mag_noise_t = 0.5e-6;
-  double ground_pressure_pa = 97000.0;    // at take-off (field elevation ~360 m)
+  double ground_pressure_pa = 97000.0;  // at take-off (field elevation ~360 m)
   double baro_noise_pa = 2.0;
   double gps_horizontal_sigma_m = 1.5;
   double gps_vertical_sigma_m = 3.0;

@@ -47,9 +47,8 @@ TEST_CASE("StateHistory shifts keep past and future entries consistent", "[histo
     return lo + (hi - lo) * static_cast<double>(state >> 11) * 0x1.0p-53;
   };
   auto random_q = [&uniform]() {
-    return Eigen::Quaterniond(Eigen::AngleAxisd(uniform(-3.0, 3.0),
-                                                Eigen::Vector3d(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1))
-                                                    .normalized()));
+    return Eigen::Quaterniond(Eigen::AngleAxisd(
+        uniform(-3.0, 3.0), Eigen::Vector3d(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1)).normalized()));
   };
   auto check = [&](msgs::TimeNs t) {
     // The reference interpolation: the same Blend on the shifted entries.

@@ -26,8 +26,8 @@ inline std::vector<GroundFeature> ScatteredFeatures(int n, const Eigen::Vector2d
 
 // The features as they would be projected with a pose that is off: rotated by `angle`
 // about `pivot` and shifted by `shift` (the inverse of what localisation must find).
-inline std::vector<GroundFeature> Misplaced(std::vector<GroundFeature> f, const Eigen::Vector2d& pivot,
-                                            double angle, const Eigen::Vector2d& shift) {
+inline std::vector<GroundFeature> Misplaced(std::vector<GroundFeature> f, const Eigen::Vector2d& pivot, double angle,
+                                            const Eigen::Vector2d& shift) {
   const double c = std::cos(angle), s = std::sin(angle);
   for (GroundFeature& g : f) {
     const Eigen::Vector2d d = g.p_W - pivot;

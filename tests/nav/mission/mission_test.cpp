@@ -51,8 +51,8 @@ TEST_CASE("Mission flies take-off, route, return and landing in order", "[missio
   CHECK_FALSE(m.output().motors_enabled);
   std::vector<NavState> seen;
   for (const auto& e : m.events()) seen.push_back(e.to);
-  CHECK(seen == std::vector<NavState>{NavState::kTakeoff, NavState::kOutbound, NavState::kReturn,
-                                      NavState::kDescend, NavState::kLanded});
+  CHECK(seen == std::vector<NavState>{NavState::kTakeoff, NavState::kOutbound, NavState::kReturn, NavState::kDescend,
+                                      NavState::kLanded});
   CHECK(v.est.p_WB.head<2>().norm() < p.acceptance_radius_m);
 }
 
@@ -199,7 +199,7 @@ TEST_CASE("On ground contact the thrust cap falls to zero, so a slow height loop
     w.Follow(air.Update(w.est, {true, true, false, false}, t, kDt), 10.0);
   }
   REQUIRE(air.output().max_thrust_ratio <= 1.0);
-  CHECK_FALSE(air.output().maybe_landed);  // the thrust is not low: nothing says ground yet
+  CHECK_FALSE(air.output().maybe_landed);              // the thrust is not low: nothing says ground yet
   w.est.v_WB.z() = -2.0 * p.land.touchdown_speed_mps;  // falling
   air.Update(w.est, {true, true, false, false}, t + kDtNs, kDt);
   CHECK(air.output().max_thrust_ratio == kNoCap);

@@ -3,8 +3,8 @@
 
 #include <cmath>
 #include <map>
-#include <tuple>
 #include <opencv2/calib3d.hpp>
+#include <tuple>
 
 namespace boomerang::nav::testing {
 
@@ -26,8 +26,8 @@ std::vector<cv::Point3f> BoardPoints(const Board& board) {
   return p;
 }
 
-BoardPose LookAtBoard(const Board& board, double distance_m, double tilt_x, double tilt_y, double roll,
-                      double shift_x, double shift_y) {
+BoardPose LookAtBoard(const Board& board, double distance_m, double tilt_x, double tilt_y, double roll, double shift_x,
+                      double shift_y) {
   // Board axes = camera axes (x right, y down, z away), then tilted and rolled.
   cv::Matx33d rx(1, 0, 0, 0, std::cos(tilt_x), -std::sin(tilt_x), 0, std::sin(tilt_x), std::cos(tilt_x));
   cv::Matx33d ry(std::cos(tilt_y), 0, std::sin(tilt_y), 0, 1, 0, -std::sin(tilt_y), 0, std::cos(tilt_y));

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <opencv2/calib3d.hpp>
 
-#include "tests/nav/vision/board_images.h"
 #include "nav/vision/camera_intrinsics_cv.h"
+#include "tests/nav/vision/board_images.h"
 
 namespace boomerang::nav {
 namespace {

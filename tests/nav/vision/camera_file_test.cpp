@@ -1,12 +1,12 @@
 #include "nav/vision/camera_file.h"
 
+#include <yaml-cpp/yaml.h>
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
-#include <yaml-cpp/yaml.h>
 
-#include "tests/nav/vision/board_images.h"
 #include "nav/vision/camera_intrinsics_cv.h"
+#include "tests/nav/vision/board_images.h"
 
 namespace boomerang::nav {
 namespace {
@@ -70,8 +70,7 @@ TEST_CASE("ROS camera_info layout", "[nav][vision][camera_file]") {
   const auto d = y["distortion_coefficients"]["data"].as<std::vector<double>>();
   REQUIRE(d.size() == 5);
   for (int i = 0; i < 5; ++i) CHECK(d[static_cast<std::size_t>(i)] == c.distortion[i]);
-  CHECK(y["rectification_matrix"]["data"].as<std::vector<double>>() ==
-        std::vector<double>{1, 0, 0, 0, 1, 0, 0, 0, 1});
+  CHECK(y["rectification_matrix"]["data"].as<std::vector<double>>() == std::vector<double>{1, 0, 0, 0, 1, 0, 0, 0, 1});
   const auto p = y["projection_matrix"]["data"].as<std::vector<double>>();
   REQUIRE(p.size() == 12);
   CHECK(y["projection_matrix"]["cols"].as<int>() == 4);

@@ -52,7 +52,8 @@ TEST_CASE("A level nadir camera gives the paper's L = offset * height / focal", 
   const GroundProjector projector(k);
   const Eigen::Vector3d p_WB(10.0, 20.0, 100.0);
   for (double h : {3.0, 50.0, 117.3}) {
-    for (const cv::Point2f px : {cv::Point2f(400.0f, 200.0f), cv::Point2f(5.0f, 470.0f), cv::Point2f(321.5f, 238.25f)}) {
+    for (const cv::Point2f px :
+         {cv::Point2f(400.0f, 200.0f), cv::Point2f(5.0f, 470.0f), cv::Point2f(321.5f, 238.25f)}) {
       const double du = px.x - k.cx(), dv = px.y - k.cy();
       // Heading east (yaw 0): image up is east (+x), image right is south (-y).
       const auto g = projector.Project(px, Eigen::Quaterniond::Identity(), p_WB, h);

@@ -4,9 +4,9 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "nav/vision/camera_intrinsics_cv.h"
 #include "nav/vision/vision_frontend.h"
 #include "tests/nav/vision/test_cameras.h"
-#include "nav/vision/camera_intrinsics_cv.h"
 
 using namespace boomerang;
 using namespace boomerang::nav;
@@ -19,8 +19,8 @@ namespace {
 cv::Point2f Distort(const CameraIntrinsics& k, cv::Point2f u) {
   const cv::Point3f ray((u.x - k.cx()) / k.fx(), (u.y - k.cy()) / k.fy(), 1.0f);
   std::vector<cv::Point2f> out;
-  cv::projectPoints(std::vector<cv::Point3f>{ray}, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0),
-                    cv::Mat(CvCameraMatrix(k)), cv::Mat(CvDistortion(k)), out);
+  cv::projectPoints(std::vector<cv::Point3f>{ray}, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), cv::Mat(CvCameraMatrix(k)),
+                    cv::Mat(CvDistortion(k)), out);
   return out[0];
 }
 

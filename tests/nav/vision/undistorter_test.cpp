@@ -4,9 +4,9 @@
 #include <cmath>
 #include <opencv2/calib3d.hpp>
 
+#include "nav/vision/camera_intrinsics_cv.h"
 #include "nav/vision/chessboard.h"
 #include "tests/nav/vision/board_images.h"
-#include "nav/vision/camera_intrinsics_cv.h"
 
 namespace boomerang::nav {
 namespace {

@@ -181,7 +181,8 @@ TEST_CASE("GPS: jamming again during reacquisition restarts the wait", "[gps]") 
   }
 }
 
-TEST_CASE("GPS determinism: same seed identical and other seed different and jamming never shifts the noise", "[gps][determinism]") {
+TEST_CASE("GPS determinism: same seed identical and other seed different and jamming never shifts the noise",
+          "[gps][determinism]") {
   const GpsParams p;
   Gps a(p, Rng::Stream(7, "gps"));
   Gps b(p, Rng::Stream(7, "gps"));

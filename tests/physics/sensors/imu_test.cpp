@@ -173,7 +173,8 @@ TEST_CASE("IMU clips to its full-scale range and 0 disables clipping", "[imu]") 
   CHECK(level.Sample(truth).accel_clipped == 0);
 }
 
-TEST_CASE("IMU determinism: the same seed gives identical samples and another seed different ones", "[imu][determinism]") {
+TEST_CASE("IMU determinism: the same seed gives identical samples and another seed different ones",
+          "[imu][determinism]") {
   const ImuParams params;
   Imu a(params, Rng::Stream(42, "imu"));
   Imu b(params, Rng::Stream(42, "imu"));

@@ -21,11 +21,11 @@ JammerParams Placed() {
 TEST_CASE("Jammer covers a vertical cylinder: horizontal distance <= radius at any height", "[jammer]") {
   const Jammer j(Placed());
   CHECK(j.IsJamming({100.0, -50.0, 0.0}, 0));
-  CHECK(j.IsJamming({130.0, -50.0, 0.0}, 0));            // exactly on the edge
+  CHECK(j.IsJamming({130.0, -50.0, 0.0}, 0));  // exactly on the edge
   CHECK_FALSE(j.IsJamming({130.001, -50.0, 0.0}, 0));
-  CHECK(j.IsJamming({100.0 + 21.0, -50.0 - 21.0, 0.0}, 0));  // 29.7 m
+  CHECK(j.IsJamming({100.0 + 21.0, -50.0 - 21.0, 0.0}, 0));        // 29.7 m
   CHECK_FALSE(j.IsJamming({100.0 + 22.0, -50.0 - 22.0, 0.0}, 0));  // 31.1 m
-  CHECK(j.IsJamming({100.0, -50.0, 5000.0}, 0));         // height does not matter
+  CHECK(j.IsJamming({100.0, -50.0, 5000.0}, 0));                   // height does not matter
   CHECK(j.IsJamming({100.0, -20.0, -3.0}, 0));
   CHECK_FALSE(j.IsJamming({0.0, 0.0, 7.0}, 0));
 }
@@ -78,17 +78,16 @@ TEST_CASE("Jammer rejects out-of-range parameters", "[jammer]") {
   CHECK_THROWS_AS(Jammer(p), boomerang::ParamError);
 }
 
-TEST_CASE("Jammer with a switch-on distance stays off until the vehicle is that far out, then stays on",
-          "[jammer]") {
+TEST_CASE("Jammer with a switch-on distance stays off until the vehicle is that far out, then stays on", "[jammer]") {
   JammerParams p = Placed();
   p.radius_m = 5000.0;
   p.switch_on_distance_m = 500.0;
   p.switch_on_origin_W = Eigen::Vector2d(100.0, -50.0);
   p.start_time_s = 1.0;
   Jammer j(p);
-  const Eigen::Vector3d near(100.0, 300.0, 50.0);   // 350 m from the origin
-  const Eigen::Vector3d far(100.0, 460.0, 50.0);    // 510 m
-  j.Observe(far, FromSeconds(0.5));                 // before start_time_s: does not latch
+  const Eigen::Vector3d near(100.0, 300.0, 50.0);  // 350 m from the origin
+  const Eigen::Vector3d far(100.0, 460.0, 50.0);   // 510 m
+  j.Observe(far, FromSeconds(0.5));                // before start_time_s: does not latch
   CHECK(j.switched_on_ns() == -1);
   j.Observe(near, FromSeconds(2.0));
   CHECK_FALSE(j.IsJamming(near, FromSeconds(2.0)));

@@ -19,11 +19,9 @@ TEST_CASE("RC link is up unless jammed and holds the last switch while down", "[
     bool jammed, switch_in, link_ok, switch_out;
   };
   const Step steps[] = {
-      {false, false, true, false},
-      {false, true, true, true},    // the pilot asks for home
-      {true, false, false, true},   // jammed: the switch can no longer change
-      {true, true, false, true},
-      {false, false, true, false},  // link back: the pilot's switch again
+      {false, false, true, false}, {false, true, true, true},    // the pilot asks for home
+      {true, false, false, true},                                // jammed: the switch can no longer change
+      {true, true, false, true},   {false, false, true, false},  // link back: the pilot's switch again
       {true, true, false, false},
   };
   int k = 0;

@@ -3,6 +3,7 @@
 // nav::Calibrate -> camera file -> nav::Undistorter, and `boomerang calibrate`.
 #include "tools/calibration/calibration_target.h"
 
+#include <unistd.h>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
@@ -11,15 +12,14 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
-#include <unistd.h>
 
 #include "nav/vision/calibration.h"
 #include "nav/vision/camera_file.h"
+#include "nav/vision/camera_intrinsics_cv.h"
 #include "nav/vision/chessboard.h"
 #include "nav/vision/undistorter.h"
 #include "rig/config/render_config.h"
 #include "tools/calibrate_command.h"
-#include "nav/vision/camera_intrinsics_cv.h"
 
 namespace boomerang::tools {
 namespace {
@@ -141,9 +141,9 @@ TEST_CASE("Calibration on the synthetic views recovers the true camera", "[rig][
   CHECK(k1_pct < 3.0);
   CHECK(run.result.rms_px < 0.2);
   CHECK(run.worst_corner_px < 0.5);
-  WARN("synthetic calibration: RMS " << run.result.rms_px << " px; fx " << fx_pct << " %, fy " << fy_pct
-                                     << " %, cx " << c.cx() - truth.cx() << " px, cy " << c.cy() - truth.cy()
-                                     << " px, k1 " << k1_pct << " %; worst corner " << run.worst_corner_px << " px");
+  WARN("synthetic calibration: RMS " << run.result.rms_px << " px; fx " << fx_pct << " %, fy " << fy_pct << " %, cx "
+                                     << c.cx() - truth.cx() << " px, cy " << c.cy() - truth.cy() << " px, k1 " << k1_pct
+                                     << " %; worst corner " << run.worst_corner_px << " px");
 }
 
 TEST_CASE("Determinism: the same frames and intrinsics twice", "[rig][calibration]") {
@@ -255,9 +255,7 @@ TEST_CASE("calibrate: bad input exits 2 with a clear message", "[rig][calibratio
     std::ofstream(dir.File("zzz_broken.png")) << "not a png";
     fails(o, "zzz_broken.png: cannot read the image");
   }
-  SECTION("too few views with the board") {
-    fails(o, "at least 3 views");
-  }
+  SECTION("too few views with the board") { fails(o, "at least 3 views"); }
   SECTION("bad --board, --square, missing --out, both sources") {
     tools::CalibrateOptions bad = o;
     bad.board = "9by6";

@@ -95,8 +95,9 @@ TEST_CASE("Homography files: OpenCV XML and YAML, the Oxford text, and bad ones"
 
   // Oxford: three rows of three numbers (here the graf dataset's H1to2p).
   const std::string oxford = TempPath("H1to2p");
-  Write(oxford, "   8.7976964e-01   3.1245438e-01  -3.9430589e+01\n  -1.8389418e-01   9.3847198e-01   1.5315784e+02\n"
-                "   1.9641425e-04  -1.6015275e-05   1.0000000e+00\n");
+  Write(oxford,
+        "   8.7976964e-01   3.1245438e-01  -3.9430589e+01\n  -1.8389418e-01   9.3847198e-01   1.5315784e+02\n"
+        "   1.9641425e-04  -1.6015275e-05   1.0000000e+00\n");
   const cv::Matx33d ox = ReadHomography(oxford);
   CHECK(ox(0, 0) == Approx(0.87976964));
   CHECK(ox(1, 2) == Approx(153.15784));

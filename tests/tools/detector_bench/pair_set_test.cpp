@@ -92,7 +92,8 @@ TEST_CASE("Rendered pairs: every family, and each homography lines the frames up
 
   PairSetParams bad = p;
   bad.families = {"rotation", "zoom"};
-  CHECK_THROWS_WITH(RenderPairs(renderer, "generated", bad, rng, set), Catch::Contains("pairs.families: 'zoom' is not one of: rotation"));
+  CHECK_THROWS_WITH(RenderPairs(renderer, "generated", bad, rng, set),
+                    Catch::Contains("pairs.families: 'zoom' is not one of: rotation"));
 }
 
 }  // namespace boomerang::tools::detector_bench

@@ -145,7 +145,7 @@ TEST_CASE("Report: table rows, CSV, Markdown in the paper's layout, JSON, plots"
     }
   }
   CHECK(paper_rows == 4);
-  CHECK(text.find("| 7807 |") != std::string::npos);   // FAST's 2017 keypoints
+  CHECK(text.find("| 7807 |") != std::string::npos);    // FAST's 2017 keypoints
   CHECK(text.find("| 0.0187 |") != std::string::npos);  // ORB's 2017 drift
   CHECK(text.find("### Repeatability (%) by family") != std::string::npos);
 

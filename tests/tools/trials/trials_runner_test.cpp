@@ -21,7 +21,8 @@ namespace fs = std::filesystem;
 const std::string kSmall = std::string(BOOMERANG_SOURCE_DIR) + "/tests/data/trials_small.yaml";
 const std::string kAutzen = std::string(BOOMERANG_SOURCE_DIR) + "/data/scenarios/trials_autzen.yaml";
 
-boomerang::tools::trials::TrialSampler SamplerFor(const std::string& path, const std::vector<std::string>& overrides = {}) {
+boomerang::tools::trials::TrialSampler SamplerFor(const std::string& path,
+                                                  const std::vector<std::string>& overrides = {}) {
   return {boomerang::tools::trials::LoadTrialsParams(path, overrides), boomerang::rig::LoadScenario(path, overrides)};
 }
 
@@ -118,7 +119,8 @@ TEST_CASE("The jammer's meeting point sets a straight leg on its bearing, past i
 }
 
 TEST_CASE("Route rotation turns the scenario's route clockwise about home") {
-  const auto sampler = SamplerFor(kSmall, {"trials.vary={route_rotation_deg: {list: [90]}}", "trials.report_parameter=route_rotation_deg"});
+  const auto sampler = SamplerFor(
+      kSmall, {"trials.vary={route_rotation_deg: {list: [90]}}", "trials.report_parameter=route_rotation_deg"});
   const auto s = boomerang::rig::LoadScenario(kSmall, sampler.Sample(1, 0).overrides);
   REQUIRE(s.nav.mission.route.size() == 1);
   // [40, 0] (east) turned 90 degrees clockwise is [0, -40] (south).
@@ -127,11 +129,12 @@ TEST_CASE("Route rotation turns the scenario's route clockwise about home") {
 }
 
 TEST_CASE("A jammer bearing without a distance to meet it at is refused") {
-  CHECK_THROWS_WITH(SamplerFor(kSmall, {"jammer.switch_on_distance_m=0", "trials.vary={jammer_bearing_deg: {range: [0, 10]}}",
-                                        "trials.report_parameter=jammer_bearing_deg"}),
-                    Catch::Contains("trials.vary.jammer_bearing_deg"));
-  CHECK_NOTHROW(SamplerFor(kSmall, {"trials.vary={jammer_bearing_deg: {range: [0, 10]}}",
-                                    "trials.report_parameter=jammer_bearing_deg"}));
+  CHECK_THROWS_WITH(
+      SamplerFor(kSmall, {"jammer.switch_on_distance_m=0", "trials.vary={jammer_bearing_deg: {range: [0, 10]}}",
+                          "trials.report_parameter=jammer_bearing_deg"}),
+      Catch::Contains("trials.vary.jammer_bearing_deg"));
+  CHECK_NOTHROW(SamplerFor(
+      kSmall, {"trials.vary={jammer_bearing_deg: {range: [0, 10]}}", "trials.report_parameter=jammer_bearing_deg"}));
 }
 
 TEST_CASE("The trials section is strict") {
