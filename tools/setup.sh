@@ -12,6 +12,7 @@ PACKAGES=(
   nlohmann-json3-dev       # summary.json, results, benchmark output
   libopencv-dev            # images, features, calibration, plots
   catch2                   # unit tests (v2, CTest discovery)
+  clang-format             # the house style (.clang-format), checked by the source_format test
   libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri  # headless EGL rendering (Mesa llvmpipe)
   libopenmpi-dev openmpi-bin  # distributed Monte Carlo trials (mpirun); optional at configure time
 )

@@ -5,6 +5,10 @@ if(BOOMERANG_WITH_EGL)
   add_subdirectory(trials)
 endif()
 
+# The house style (.clang-format) on every source.
+add_test(NAME source_format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/format_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(source_format PROPERTIES LABELS tools SKIP_REGULAR_EXPRESSION "BOOMERANG_SKIPPED: ")
+
 # docs/parameters.md against the parameter lists (`boomerang params`).
 add_test(NAME params_doc COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/params_doc_test.sh $<TARGET_FILE:boomerang> ${PROJECT_SOURCE_DIR})
 set_tests_properties(params_doc PROPERTIES LABELS tools)
