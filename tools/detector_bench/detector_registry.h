@@ -32,7 +32,7 @@ bool InPaperTable(const std::string& name);
 // Throws std::invalid_argument for a name not in DetectorNames() (the message lists them).
 BenchDetector MakeDetector(const std::string& name);
 // "FAST,ORB" -> {"FAST", "ORB"}; "all" or "" -> DetectorNames(). Names are upper-cased;
-// an unknown one throws std::invalid_argument. Duplicates are kept once, first place.
+// an unknown one is BadInput (the option --detectors). Duplicates are kept once, first place.
 std::vector<std::string> ParseDetectorList(const std::string& list);
 
 // Descriptors of `keypoints` (replaced by those that got one) on a CV_8UC1 image. A
