@@ -1,17 +1,18 @@
 #pragma once
-// International Standard Atmosphere, troposphere (0..11 km). The nav keeps its own copy
-// because it must not link physics: the two agree by using the same exact constants.
+// International Standard Atmosphere, troposphere (0..11 km), as the nav turns barometer
+// pressure into height. It cannot link physics/, so it has a model of its own (no
+// geopotential conversion: it uses height differences from the take-off reference, which
+// that scales by under 0.01 % below 300 m); the constants are the one set in
+// rig/base/isa_constants.h that the physics' barometer reads too.
+#include "rig/base/isa_constants.h"
+
 namespace boomerang::nav::isa {
 
-inline constexpr double kSeaLevelPressurePa = 101325.0;
-inline constexpr double kSeaLevelTemperatureK = 288.15;
-inline constexpr double kLapseRateKPerM = 0.0065;          // L
-inline constexpr double kStandardGravityMps2 = 9.80665;    // g0
-inline constexpr double kMolarMassKgPerMol = 0.0289644;    // M, dry air
-inline constexpr double kGasConstantJPerMolK = 8.3144598;  // R, universal
-// The barometric exponent g0 M / (R L), about 5.2559.
-inline constexpr double kExponent =
-    kStandardGravityMps2 * kMolarMassKgPerMol / (kGasConstantJPerMolK * kLapseRateKPerM);
+// The constants are the bottom layer's, the physics' barometer's too.
+using boomerang::isa::kLapseRateKPerM;
+using boomerang::isa::kSeaLevelPressurePa;
+using boomerang::isa::kSeaLevelTemperatureK;
+inline constexpr double kExponent = boomerang::isa::kTroposphereExponent;
 
 // Static pressure (Pa) at a geopotential altitude above mean sea level (m).
 double PressureFromAltitude(double altitude_m);

@@ -5,34 +5,32 @@
 namespace boomerang::physics {
 
 namespace {
-// g0·M/(R·L) = 5.25588 (troposphere exponent).
-constexpr double kExponent = kIsaGravity * kIsaMolarMassKgPerMol / (kIsaGasConstant * kIsaLapseRateKPerM);
-constexpr double kTropopauseTemperatureK = kIsaSeaLevelTemperatureK - kIsaLapseRateKPerM * kIsaTropopauseM;
+using namespace isa;
+constexpr double kExponent = kTroposphereExponent;
+constexpr double kTropopauseTemperatureK = kSeaLevelTemperatureK - kLapseRateKPerM * kTropopauseM;
 // g0·M/(R·T11): the inverse scale height of the isothermal layer, 1/m.
-constexpr double kStratosphereRate = kIsaGravity * kIsaMolarMassKgPerMol / (kIsaGasConstant * kTropopauseTemperatureK);
+constexpr double kStratosphereRate =
+    kGravityMps2 * kMolarMassKgPerMol / (kGasConstantJPerMolK * kTropopauseTemperatureK);
 
-double TroposphereRatio(double h_m) {
-  return std::pow(1.0 - kIsaLapseRateKPerM * h_m / kIsaSeaLevelTemperatureK, kExponent);
-}
+double TroposphereRatio(double h_m) { return std::pow(1.0 - kLapseRateKPerM * h_m / kSeaLevelTemperatureK, kExponent); }
 }  // namespace
 
-double GeopotentialFromGeometric(double z_m) { return kIsaEarthRadiusM * z_m / (kIsaEarthRadiusM + z_m); }
+double GeopotentialFromGeometric(double z_m) { return kEarthRadiusM * z_m / (kEarthRadiusM + z_m); }
 
-double GeometricFromGeopotential(double h_m) { return kIsaEarthRadiusM * h_m / (kIsaEarthRadiusM - h_m); }
+double GeometricFromGeopotential(double h_m) { return kEarthRadiusM * h_m / (kEarthRadiusM - h_m); }
 
 double IsaPressureAtGeopotential(double h_m) {
-  if (h_m <= kIsaTropopauseM) return kIsaSeaLevelPressurePa * TroposphereRatio(h_m);
-  const double p11 = kIsaSeaLevelPressurePa * TroposphereRatio(kIsaTropopauseM);
-  return p11 * std::exp(-kStratosphereRate * (h_m - kIsaTropopauseM));
+  if (h_m <= kTropopauseM) return kSeaLevelPressurePa * TroposphereRatio(h_m);
+  const double p11 = kSeaLevelPressurePa * TroposphereRatio(kTropopauseM);
+  return p11 * std::exp(-kStratosphereRate * (h_m - kTropopauseM));
 }
 
 double IsaGeopotentialFromPressure(double p_pa) {
-  const double p11 = kIsaSeaLevelPressurePa * TroposphereRatio(kIsaTropopauseM);
+  const double p11 = kSeaLevelPressurePa * TroposphereRatio(kTropopauseM);
   if (p_pa >= p11) {
-    return kIsaSeaLevelTemperatureK / kIsaLapseRateKPerM *
-           (1.0 - std::pow(p_pa / kIsaSeaLevelPressurePa, 1.0 / kExponent));
+    return kSeaLevelTemperatureK / kLapseRateKPerM * (1.0 - std::pow(p_pa / kSeaLevelPressurePa, 1.0 / kExponent));
   }
-  return kIsaTropopauseM - std::log(p_pa / p11) / kStratosphereRate;
+  return kTropopauseM - std::log(p_pa / p11) / kStratosphereRate;
 }
 
 double IsaPressure(double altitude_m) { return IsaPressureAtGeopotential(GeopotentialFromGeometric(altitude_m)); }

@@ -1,18 +1,11 @@
 #pragma once
 // International Standard Atmosphere (ISO 2533 / U.S. Standard Atmosphere 1976), the
-// troposphere and the isothermal layer above it: pressure from altitude and back.
-// nav/ cannot link physics/, so nav/estimation/isa.h keeps its own copy; the two should use
-// the same constants (R* here is the 1976 standard's, which reproduces its tables).
-namespace boomerang::physics {
+// troposphere and the isothermal layer above it: pressure from altitude and back. The
+// constants are the bottom layer's (rig/base/isa_constants.h), which the nav's simpler
+// model (nav/estimation/isa.h) reads too.
+#include "rig/base/isa_constants.h"
 
-inline constexpr double kIsaSeaLevelPressurePa = 101325.0;  // p0
-inline constexpr double kIsaSeaLevelTemperatureK = 288.15;  // T0
-inline constexpr double kIsaLapseRateKPerM = 0.0065;        // L, troposphere
-inline constexpr double kIsaGravity = 9.80665;              // g0, m/s^2
-inline constexpr double kIsaMolarMassKgPerMol = 0.0289644;  // M, dry air
-inline constexpr double kIsaGasConstant = 8.31432;          // R*, J/(mol K), as the 1976 standard
-inline constexpr double kIsaTropopauseM = 11000.0;          // geopotential m
-inline constexpr double kIsaEarthRadiusM = 6356766.0;       // r0 of the geopotential conversion
+namespace boomerang::physics {
 
 // Geopotential altitude (what the ISA formulas take) from geometric altitude above mean
 // sea level, and back: H = r0·z/(r0 + z). They differ by 0.16 m at 1 km.

@@ -7,7 +7,7 @@ namespace {
 
 TEST_CASE("ISA pressure matches the standard table", "[isa]") {
   CHECK(PressureFromAltitude(0.0) == 101325.0);
-  CHECK(kExponent == Approx(5.255788).epsilon(1e-6));
+  CHECK(kExponent == Approx(5.255876).epsilon(1e-6));  // the one ISA exponent, the physics' too
   CHECK(PressureFromAltitude(1000.0) == Approx(89874.6).margin(0.5));
   CHECK(PressureFromAltitude(5000.0) == Approx(54019.9).margin(1.0));
   CHECK(PressureFromAltitude(11000.0) == Approx(22632.1).margin(1.0));

@@ -17,8 +17,7 @@ TEST_CASE("ISA pressure matches the standard atmosphere tables", "[isa]") {
   // Below sea level the troposphere law goes on: 107 477.5 Pa at -500 m.
   CHECK(IsaPressureAtGeopotential(-500.0) == Approx(107477.5).margin(0.1));
   // The exponent g0·M/(R·L).
-  const double n = kIsaGravity * kIsaMolarMassKgPerMol / (kIsaGasConstant * kIsaLapseRateKPerM);
-  CHECK(n == Approx(5.255876).epsilon(1e-6));
+  CHECK(boomerang::isa::kTroposphereExponent == Approx(5.255876).epsilon(1e-6));
 }
 
 TEST_CASE("Geopotential and geometric altitude convert both ways", "[isa]") {
