@@ -12,6 +12,7 @@ FlightStack::FlightStack(const FlightStackParams& params)
     : params_((ValidateParams("nav", params), params)),
       estimator_(params.estimator),
       mission_(params.mission),
+      headway_(params.mission.headway, params.gains.autopilot.max_tilt_rad),
       autopilot_(params.gains.autopilot),
       stabiliser_(params.gains.stabiliser) {
   const double ratio = params.imu_rate_hz / params.filter_rate_hz;
@@ -19,6 +20,11 @@ FlightStack::FlightStack(const FlightStackParams& params)
   if (imu_per_filter_step_ < 1 || std::abs(ratio - imu_per_filter_step_) > 1e-9) {
     throw ParamError("nav.filter_rate_hz = " + Range::Text(params.filter_rate_hz) + ": must divide the IMU rate (" +
                      Range::Text(params.imu_rate_hz) + " Hz)");
+  }
+  if (params.mission.headway.max_tilt_rad > params.gains.stabiliser.max_tilt_rad) {
+    throw ParamError("mission.headway.max_tilt_deg = " + Range::Text(params.mission.headway.max_tilt_rad / kRadPerDeg) +
+                     ": must not exceed the stabiliser's clamp, control.stabiliser.max_tilt_deg = " +
+                     Range::Text(params.gains.stabiliser.max_tilt_rad / kRadPerDeg));
   }
   if (params.vision.enabled) vision_ = std::make_unique<VisualNavigation>(params.vision);
 }
@@ -94,8 +100,9 @@ void FlightStack::RunAutopilot(msgs::TimeNs t) {
   const double thrust_ratio =
       thrust_from_status_ ? status_thrust_ratio_ : ThrustOverHover(motors_.power, params_.gains.stabiliser.hover_power);
   const bool spoofed = vision_ && vision_->spoofing_detected();
-  const MissionOutput& out =
-      mission_.Update(estimate_, {gps_fix_ && !spoofed, rc_link_, thrust_ratio < 0.5, spoofed}, t, dt);
+  mission_.Update(estimate_, {gps_fix_ && !spoofed, rc_link_, thrust_ratio < 0.5, spoofed}, t, dt);
+  GuardHeadway(t);
+  const MissionOutput& out = mission_.output();
   // On the ground before the climb and after touchdown, the vehicle stands still.
   estimator_.SetStationary(!out.motors_enabled);
   autopilot_.SetDestination(out.destination_W);
@@ -112,6 +119,28 @@ void FlightStack::RunAutopilot(msgs::TimeNs t) {
     autopilot_.Reset();
     control_.roll = 0.0;
     control_.pitch = 0.0;
+  }
+}
+
+void FlightStack::GuardHeadway(msgs::TimeNs t) {
+  const msgs::NavState s = mission_.state();
+  const bool judged = s == msgs::NavState::kTakeoff || s == msgs::NavState::kOutbound || s == msgs::NavState::kHold ||
+                      s == msgs::NavState::kReturn;
+  const HeadwayAdvice& advice = headway_.Update(estimate_, mission_.output().destination_W.head<2>(), judged, t);
+  switch (advice.action) {
+    case HeadwayAction::kNone:
+      return;
+    case HeadwayAction::kRaiseTilt:
+      autopilot_.SetMaxTilt(advice.max_tilt_rad);
+      mission_.Note(t, advice.reason);
+      return;
+    case HeadwayAction::kDescend:
+      mission_.LimitHeight(params_.mission.headway.floor_height_m);
+      mission_.Note(t, advice.reason);
+      return;
+    case HeadwayAction::kLand:
+      mission_.LandShort(estimate_, t, advice.reason, msgs::LandingReason::kWind);
+      return;
   }
 }
 
@@ -139,6 +168,7 @@ msgs::NavTelemetry FlightStack::Telemetry() const {
   t.gps_trusted = gps_fix_ && estimator_.gps_trusted();
   t.jammed = mission_.jammed();
   t.frame_origin = FrameOrigin();
+  t.landing = mission_.landing_reason();
   return t;
 }
 

@@ -10,6 +10,7 @@
 #include "nav/control/stabiliser.h"
 #include "nav/estimation/estimator.h"
 #include "nav/flight_stack_params.h"
+#include "nav/mission/headway_guard.h"
 #include "nav/mission/mission.h"
 #include "nav/visual_navigation.h"
 #include "rig/base/msgs/control.h"
@@ -72,10 +73,13 @@ class FlightStack {
 
  private:
   msgs::NavFrameOrigin FrameOrigin() const;
+  // The wind-beyond-authority failsafe, after the mission's step and before the autopilot's.
+  void GuardHeadway(msgs::TimeNs t);
 
   FlightStackParams params_;
   Estimator estimator_;
   Mission mission_;
+  HeadwayGuard headway_;
   PtpAutopilot autopilot_;
   Stabiliser stabiliser_;
   std::unique_ptr<VisualNavigation> vision_;

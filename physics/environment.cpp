@@ -31,4 +31,18 @@ Eigen::Vector3d SteadyWind_W(const WindParams& wind) {
   return Eigen::Vector3d(-wind.speed_mps * std::sin(b), -wind.speed_mps * std::cos(b), 0.0);
 }
 
+double WindProfileFactor(const WindParams& wind, double height_m) {
+  switch (wind.profile) {
+    case WindProfile::kUniform:
+      return 1.0;
+    case WindProfile::kLog:
+      if (height_m <= wind.roughness_m) return 0.0;
+      return std::log(height_m / wind.roughness_m) / std::log(wind.reference_height_m / wind.roughness_m);
+    case WindProfile::kPower:
+      if (height_m <= 0.0) return 0.0;
+      return std::pow(height_m / wind.reference_height_m, wind.exponent);
+  }
+  return 1.0;
+}
+
 }  // namespace boomerang::physics

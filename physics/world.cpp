@@ -39,6 +39,7 @@ World::World(const AirframeParams& airframe, const EnvironmentParams& env, doubl
       mounts_(MotorMountsFor(airframe)),
       turbulence_enabled_(env.turbulence.enabled),
       turbulence_(env.turbulence, dt_s, env.wind.direction_from_deg, turbulence_rng),
+      wind_(env.wind),
       steady_wind_W_(SteadyWind_W(env.wind)),
       quadratic_drag_(0.5 * air_density_ * airframe.drag_coefficient * airframe.drag_area_m2),
       cos_crash_tilt_(std::cos(airframe.crash_tilt_deg * kDegToRad)) {
@@ -54,9 +55,14 @@ World::World(const AirframeParams& airframe, const EnvironmentParams& env, doubl
   truth_.q_WB = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z());
   if (truth_.q_WB.w() < 0.0) truth_.q_WB.coeffs() = -truth_.q_WB.coeffs();
   truth_.specific_force_B = truth_.q_WB.conjugate() * Eigen::Vector3d(0.0, 0.0, gravity_);
-  truth_.wind_W = steady_wind_W_;
+  truth_.wind_W = SteadyWindAt(p_W0.z());
   for (int i = 0; i < msgs::kMotorCount; ++i) truth_.motor_rpm[i] = motors_[i].rpm();
   truth_.on_ground = p_W0.z() <= kContactDistanceM;
+}
+
+Eigen::Vector3d World::SteadyWindAt(double height_m) const {
+  if (wind_.profile == WindProfile::kUniform) return steady_wind_W_;
+  return steady_wind_W_ * WindProfileFactor(wind_, height_m);
 }
 
 World::~World() = default;
@@ -68,11 +74,14 @@ const Truth& World::Step(const std::array<double, msgs::kMotorCount>& motor_powe
   const btMatrix3x3& R_WB = body.getCenterOfMassTransform().getBasis();
   const btVector3& v_WB = body.getLinearVelocity();
 
-  Eigen::Vector3d wind_W = steady_wind_W_;
+  // The steady wind at the body's height (the ground plane is z = 0).
+  const double height = body.getCenterOfMassPosition().z();
+  const Eigen::Vector3d steady_W = SteadyWindAt(height);
+  Eigen::Vector3d wind_W = steady_W;
   if (turbulence_enabled_) {
     // The filter reads the airspeed only when it refreshes its coefficients (every 10 ms).
-    const double airspeed = turbulence_.refresh_due() ? (ToEigen(v_WB) - steady_wind_W_).norm() : 0.0;
-    wind_W += turbulence_.Step(body.getCenterOfMassPosition().z(), airspeed);
+    const double airspeed = turbulence_.refresh_due() ? (ToEigen(v_WB) - steady_W).norm() : 0.0;
+    wind_W += turbulence_.Step(height, airspeed);
   }
 
   // Each motor's thrust acts at its own arm, so differential thrust makes the roll and

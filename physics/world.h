@@ -74,6 +74,8 @@ class World {
  private:
   void FillTruth(const Eigen::Vector3d& wind_W);
   bool TouchingGround() const;
+  // The steady wind at a height above the ground, by the wind's profile.
+  Eigen::Vector3d SteadyWindAt(double height_m) const;
 
   AirframeParams airframe_;
   double dt_s_;
@@ -86,7 +88,8 @@ class World {
   MotorMounts mounts_;
   bool turbulence_enabled_;
   DrydenTurbulence turbulence_;
-  Eigen::Vector3d steady_wind_W_;
+  WindParams wind_;
+  Eigen::Vector3d steady_wind_W_;   // at the reference height
   Eigen::Vector3d quadratic_drag_;  // 0.5 rho Cd A per body axis, N/(m/s)^2
   double cos_crash_tilt_;
   std::int64_t tick_ = 0;

@@ -20,6 +20,12 @@ nlohmann::json SummaryJson(const Scenario& scenario, const TrialResult& r) {
   j["outcome"] = r.outcome;
   j["outcome_reason"] = r.outcome_reason;
   j["home_error_m"] = std::round(r.home_error_m * 1e4) / 1e4;
+  j["ending"] = r.ending.kind;
+  if (r.ending.kind == "short") {
+    j["ending_reason"] = r.ending.reason;
+    j["short_decided_at_s"] = r.ending.decided_at_s;
+    j["short_from_decision_m"] = r.ending.from_decision_m;
+  }
   j["gain_profile"] = scenario.gain_profile;
   for (auto it = r.metrics.begin(); it != r.metrics.end(); ++it) j[it.key()] = it.value();
   if (r.camera_frames > 0) {
@@ -55,6 +61,8 @@ void WriteFlightOutputs(const std::string& dir, const Scenario& scenario, const 
     end["t"] = r.sim_time_s;
     end["outcome"] = r.outcome;
     end["reason"] = r.outcome_reason;
+    end["ending"] = r.ending.kind;
+    if (!r.ending.reason.empty()) end["ending_reason"] = r.ending.reason;
     f << end.dump() << "\n";
     if (!f) throw std::runtime_error(dir + "/events.jsonl: write failed");
   }

@@ -119,7 +119,10 @@ struct Scenario {
   int physics_rate_hz = 1000;  // physics ticks per second; divides 1e9
   double duration_s = 120.0;   // sim time limit; the outcome is `timeout` past it
   std::uint64_t seed = 1;      // default trial seed (--seed overrides)
-  std::string airframe_file;   // where the airframe came from (empty: defaults)
+  // The rig's judgement of where the flight ended (rig/ending.h): within this of the
+  // take-off point is home (and, landed, a trial's success), m.
+  double success_radius_m = 5.0;
+  std::string airframe_file;  // where the airframe came from (empty: defaults)
   physics::AirframeParams airframe;
   physics::EnvironmentParams environment;
   SensorSuiteParams sensors;
@@ -150,6 +153,7 @@ struct Scenario {
              "must divide one second into whole nanoseconds");
     a->Visit("duration_s", duration_s, "s", Range::Between(1e-3, 1e6));
     a->Visit("seed", seed);
+    a->Visit("success_radius_m", success_radius_m, "m", Range::Positive());
   }
 };
 

@@ -128,6 +128,9 @@ struct Trial::Impl {
     fs.destination = Eigen::Vector3d(destination.x() - nav_home.x(), destination.y() - nav_home.y(), destination.z());
     fs.p_est_nav = Eigen::Vector3d(est.p_WB.x() - nav_home.x(), est.p_WB.y() - nav_home.y(), est.p_WB.z());
     fs.mode = nav.mode;
+    if (nav.landing != msgs::LandingReason::kNone && landing.reason.empty()) {
+      NoteLandingDecision(msgs::ToString(nav.landing), tr);
+    }
     fs.gps_fix = nav.gps_trusted;
     fs.jammed = nav.jammed;
     metrics.Observe(fs);
@@ -233,7 +236,7 @@ struct Trial::Impl {
     rc_topic.Deliver(tick, [this](const msgs::RcFrame& m) { two->OnRc(m); });
     if (const msgs::MotorCommand* m = two->StepFlightController(tick, t)) motors_topic.Publish(*m, tick);
     motors_topic.Deliver(tick, [this](const msgs::MotorCommand& m) { motors = m; });
-    ObserveFailsafe(t);
+    ObserveFailsafe(tr);
 
     // 5 the companion: its IMU, the frames, what came down the link, its autopilot
     companion_imu_topic->Deliver(tick, [this](const msgs::ImuSample& m) { two->OnCompanionImu(m); });
@@ -241,9 +244,20 @@ struct Trial::Impl {
     if (const msgs::VisionFrameReport* frame = two->StepCompanion(tick, t)) LogFrame(*frame, tr);
   }
 
+  // The first decision to land somewhere, where the vehicle truly was then.
+  void NoteLandingDecision(const char* reason, const physics::Truth& tr) {
+    landing.reason = reason;
+    landing.t_s = msgs::ToSeconds(tr.t);
+    landing.p_W = tr.p_WB.head<2>();
+  }
+
   // When the flight controller's command-loss failsafe flew the vehicle.
-  void ObserveFailsafe(msgs::TimeNs t) {
+  void ObserveFailsafe(const physics::Truth& tr) {
+    const msgs::TimeNs t = tr.t;
     const nav::CommandFailsafeState now = two->flight_controller().failsafe_state();
+    // Its descent is a decision to land where the vehicle is (unless the mission had
+    // already decided).
+    if (now == nav::CommandFailsafeState::kDescend && landing.reason.empty()) NoteLandingDecision("command_loss", tr);
     if (now != nav::CommandFailsafeState::kNominal) {
       if (failsafe_state == nav::CommandFailsafeState::kNominal) {
         ++failsafe_engagements;
@@ -336,6 +350,7 @@ struct Trial::Impl {
     result.ticks = clock.tick();
     result.home_error_m = (tr.p_WB - home_W).head<2>().norm();
     result.home_W = home_W.head<2>();
+    result.ending = ClassifyEnding(tr.p_WB.head<2>(), home_W.head<2>(), scenario.success_radius_m, landing);
     result.metrics = metrics.Summary();
     const msgs::NavReport report = stack.Report();
     // What the filter refused or had to reset: a healthy flight shows few.
@@ -457,6 +472,7 @@ struct Trial::Impl {
   nav::CommandFailsafeState failsafe_state = nav::CommandFailsafeState::kNominal;
   std::int64_t failsafe_engagements = 0, failsafe_ticks = 0;
   msgs::TimeNs failsafe_first_t = -1, failsafe_restored_t = -1;
+  LandingDecision landing;
   double fc_tilt_sq = 0.0, companion_tilt_sq = 0.0;
   std::int64_t tilt_samples = 0;
   std::unique_ptr<CameraTask> camera;

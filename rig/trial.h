@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "rig/base/msgs/nav_report.h"
+#include "rig/ending.h"
 #include "rig/scenario.h"
 #include "rig/timing_log.h"
 #include "rig/trajectory_recorder.h"
@@ -22,6 +23,7 @@ struct TrialResult {
   std::uint64_t seed = 0;
   std::string outcome;         // landed, crashed, timeout, aborted
   std::string outcome_reason;  // one line, for people
+  Ending ending;               // where it ended: home, short (why) or fly_away
   std::string state_hash;      // hex of the truth hash over every tick
   double sim_time_s = 0.0;
   double home_error_m = 0.0;                         // horizontal distance from take-off at the end

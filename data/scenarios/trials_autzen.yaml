@@ -10,6 +10,7 @@
 description: Monte Carlo return home over the Autzen orthophoto (wind, jammer distance, altitude, sensors, camera)
 duration_s: 900
 seed: 1
+success_radius_m: 5  # landed within this of take-off: home, a success
 airframe: {file: ../airframes/phantom.yaml}
 home: {position_m: [390, -60], yaw_deg: 0}
 world: ../worlds/autzen.yaml
@@ -39,8 +40,6 @@ mission:
   home_hold_s: 5
   max_mission_s: 850
 trials:
-  success_radius_m: 5
-  fly_away_m: 50
   route_beyond_jammer_m: 100
   report_parameter: wind_speed_mps
   wall_timeout_s: 900

@@ -29,7 +29,8 @@ void AccelToTilt(const Eigen::Vector2d& a_W, double yaw, double* roll, double* p
 PtpAutopilot::PtpAutopilot(const PtpAutopilotParams& params)
     : params_((ValidateParams("ptp_autopilot", params), params)),
       dt_(1.0 / params_.rate_hz),
-      a_max_(kGravity * std::tan(params_.max_tilt_rad)),
+      max_tilt_rad_(params_.max_tilt_rad),
+      a_max_(kGravity * std::tan(max_tilt_rad_)),
       x_position_(params_.x_position),
       x_speed_(params_.x_speed),
       x_accel_(params_.x_accel),
@@ -44,6 +45,12 @@ void PtpAutopilot::Reset() {
   latch_yaw_ = true;
   tilt_limited_ = false;
   accel_command_.setZero();
+}
+
+void PtpAutopilot::SetMaxTilt(double max_tilt_rad) {
+  if (max_tilt_rad == max_tilt_rad_) return;
+  max_tilt_rad_ = max_tilt_rad;
+  a_max_ = kGravity * std::tan(max_tilt_rad_);
 }
 
 void PtpAutopilot::SetDestination(const Eigen::Vector3d& p_W) {

@@ -34,6 +34,11 @@ class PtpAutopilot {
 
   void Reset();
 
+  // The cap on the commanded tilt from now on (the headway guard raises it in a strong
+  // wind), rad; params().max_tilt_rad until then.
+  void SetMaxTilt(double max_tilt_rad);
+  double max_tilt_rad() const { return max_tilt_rad_; }
+
   const PtpAutopilotParams& params() const { return params_; }
   // The last commanded horizontal acceleration, ENU m/s^2 (after the tilt cap).
   const Eigen::Vector2d& accel_command() const { return accel_command_; }
@@ -42,7 +47,8 @@ class PtpAutopilot {
  private:
   PtpAutopilotParams params_;
   double dt_;
-  double a_max_;  // m/s^2, the horizontal acceleration at max_tilt_rad
+  double max_tilt_rad_;
+  double a_max_;  // m/s^2, the horizontal acceleration at max_tilt_rad_
   Pid x_position_, x_speed_, x_accel_, north_position_, north_speed_, north_accel_;
   bool has_destination_ = false;
   Eigen::Vector3d destination_ = Eigen::Vector3d::Zero();

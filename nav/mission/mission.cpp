@@ -25,7 +25,25 @@ void Mission::Transition(NavState to, msgs::TimeNs t, std::string reason) {
   reached_t_ = -1;
 }
 
-void Mission::FlyTo(const Eigen::Vector3d& p_W) { out_.destination_W = p_W; }
+void Mission::FlyTo(const Eigen::Vector3d& p_W) {
+  out_.destination_W = p_W;
+  out_.destination_W.z() = std::min(p_W.z(), max_height_m_);
+}
+
+void Mission::Note(msgs::TimeNs t, std::string reason) {
+  events_.push_back({t, out_.state, out_.state, std::move(reason)});
+}
+
+void Mission::LimitHeight(double max_height_m) {
+  max_height_m_ = max_height_m;
+  if (out_.state != NavState::kDescend) out_.destination_W.z() = std::min(out_.destination_W.z(), max_height_m);
+}
+
+void Mission::LandShort(const msgs::NavEstimate& est, msgs::TimeNs t, std::string reason, msgs::LandingReason why) {
+  if (out_.state == NavState::kDescend || out_.state == NavState::kLanded || out_.state == NavState::kIdle) return;
+  FlyTo(Eigen::Vector3d(est.p_WB.x(), est.p_WB.y(), out_.destination_W.z()));
+  StartDescent(est, t, std::move(reason), why);
+}
 
 Eigen::Vector3d Mission::FromHome(const Eigen::Vector3d& p_H) const {
   return {home_W_.x() + p_H.x(), home_W_.y() + p_H.y(), p_H.z()};
@@ -46,7 +64,8 @@ bool Mission::Reached(const msgs::NavEstimate& est) const {
          std::abs(est.p_WB.z() - out_.destination_W.z()) <= params_.acceptance_height_m;
 }
 
-void Mission::StartDescent(const msgs::NavEstimate& est, msgs::TimeNs t, std::string reason) {
+void Mission::StartDescent(const msgs::NavEstimate& est, msgs::TimeNs t, std::string reason, msgs::LandingReason why) {
+  landing_reason_ = why;
   // Land where the destination is (home, or the hold point); heights ramp down from here
   // to a little below the ground, so the vehicle settles on its legs instead of hovering.
   out_.destination_W.z() = -params_.land.touchdown_height_m;
@@ -125,7 +144,7 @@ const MissionOutput& Mission::Update(const msgs::NavEstimate& est, const LinkSta
   }
 
   if (s != NavState::kDescend && msgs::ToSeconds(t - start_t_) > params_.max_mission_s) {
-    StartDescent(est, t, "mission time limit reached: landing in place");
+    StartDescent(est, t, "mission time limit reached: landing in place", msgs::LandingReason::kTimeLimit);
     return out_;
   }
   if (s == NavState::kTakeoff || s == NavState::kOutbound) DetectJamming(link, est, t);
@@ -134,7 +153,7 @@ const MissionOutput& Mission::Update(const msgs::NavEstimate& est, const LinkSta
     case NavState::kTakeoff:
       if (Reached(est)) {
         if (params_.route.empty()) {
-          StartDescent(est, t, "no route: landing");
+          StartDescent(est, t, "no route: landing", msgs::LandingReason::kNoRoute);
         } else {
           waypoint_ = 0;
           FlyTo(FromHome(params_.route[0].p_W));
@@ -153,13 +172,13 @@ const MissionOutput& Mission::Update(const msgs::NavEstimate& est, const LinkSta
       } else if (params_.end_action == EndAction::kReturnAndLand) {
         StartReturn(est, t, "route complete: returning home");
       } else {
-        StartDescent(est, t, "route complete: landing");
+        StartDescent(est, t, "route complete: landing", msgs::LandingReason::kRouteEnd);
       }
       break;
     }
     case NavState::kHold:
       if (msgs::ToSeconds(t - hold_since_) >= params_.jam_hold_s) {
-        StartDescent(est, t, "hold time over: landing in place");
+        StartDescent(est, t, "hold time over: landing in place", msgs::LandingReason::kJamHold);
       }
       break;
     case NavState::kReturn:
@@ -169,7 +188,8 @@ const MissionOutput& Mission::Update(const msgs::NavEstimate& est, const LinkSta
         break;
       }
       if (home_reached_t_ < 0) home_reached_t_ = t;
-      if (msgs::ToSeconds(t - home_reached_t_) >= params_.home_hold_s) StartDescent(est, t, "home reached: landing");
+      if (msgs::ToSeconds(t - home_reached_t_) >= params_.home_hold_s)
+        StartDescent(est, t, "home reached: landing", msgs::LandingReason::kHome);
       break;
     case NavState::kDescend: {
       const LandDetection& land = land_.Update(est, out_.height_setpoint_m, out_.destination_W.z(), link.low_thrust, t);

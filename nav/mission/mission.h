@@ -56,6 +56,15 @@ class Mission {
   bool jammed() const { return jammed_; }
   // Index of the route waypoint being flown to (route.size() once past the route).
   std::size_t waypoint_index() const { return waypoint_; }
+  // Why it is landing where it is (kNone until it decides to land).
+  msgs::LandingReason landing_reason() const { return landing_reason_; }
+
+  // What a failsafe outside the state machine asks of it (nav/mission/headway_guard.h):
+  // a note in the events (the mode unchanged), a ceiling on every height flown from now
+  // on, and a landing where the vehicle is, short of its target.
+  void Note(msgs::TimeNs t, std::string reason);
+  void LimitHeight(double max_height_m);
+  void LandShort(const msgs::NavEstimate& est, msgs::TimeNs t, std::string reason, msgs::LandingReason why);
 
  private:
   void Transition(msgs::NavState to, msgs::TimeNs t, std::string reason);
@@ -63,7 +72,7 @@ class Mission {
   // Home-relative (x, y, height) -> nav frame.
   Eigen::Vector3d FromHome(const Eigen::Vector3d& p_H) const;
   bool Reached(const msgs::NavEstimate& est) const;
-  void StartDescent(const msgs::NavEstimate& est, msgs::TimeNs t, std::string reason);
+  void StartDescent(const msgs::NavEstimate& est, msgs::TimeNs t, std::string reason, msgs::LandingReason why);
   void DetectJamming(const LinkState& link, const msgs::NavEstimate& est, msgs::TimeNs t);
   void StartReturn(const msgs::NavEstimate& est, msgs::TimeNs t, std::string reason);
 
@@ -82,6 +91,8 @@ class Mission {
   std::vector<Eigen::Vector3d> return_path_;
   std::size_t return_index_ = 0;
   msgs::TimeNs home_reached_t_ = -1;
+  msgs::LandingReason landing_reason_ = msgs::LandingReason::kNone;
+  double max_height_m_ = std::numeric_limits<double>::infinity();
 };
 
 }  // namespace boomerang::nav

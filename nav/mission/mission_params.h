@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "nav/mission/headway_guard_params.h"
 #include "nav/mission/land_detector_params.h"
 #include "rig/base/params.h"
 
@@ -59,6 +60,7 @@ struct MissionParams {
   double jam_hold_s = 60.0;      // with kHold: hold this long, then land where it is, s
   LandDetectorParams land;       // the touchdown test (its keys sit beside these)
   double max_mission_s = 600.0;  // the nav aborts (lands in place) past this, s
+  HeadwayGuardParams headway;    // the wind-beyond-authority failsafe (`headway:`)
 
   template <class Archive>
   void Serialize(Archive* a) {
@@ -78,6 +80,7 @@ struct MissionParams {
     a->Visit("jam_hold_s", jam_hold_s, "s", Range::NonNegative());
     a->Inline(land);
     a->Visit("max_mission_s", max_mission_s, "s", Range::Positive());
+    a->Section("headway", headway);
   }
 };
 

@@ -241,10 +241,29 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   ConfigNode root = ConfigNode::LoadFile(path);
   for (const auto& o : overrides) root.ApplyOverride(o);
   // A misspelt top-level key is reported before any file it names is opened.
-  static const char* const kSections[] = {
-      "name",    "description", "physics_rate_hz", "duration_s", "seed",      "airframe",         "home", "environment",
-      "sensors", "jammer",      "spoofer",         "control",    "estimator", "mission",          "nav",  "camera",
-      "world",   "record",      "trials",          "timing",     "link",      "flight_controller"};
+  static const char* const kSections[] = {"name",
+                                          "description",
+                                          "physics_rate_hz",
+                                          "duration_s",
+                                          "seed",
+                                          "airframe",
+                                          "home",
+                                          "environment",
+                                          "sensors",
+                                          "jammer",
+                                          "spoofer",
+                                          "control",
+                                          "estimator",
+                                          "mission",
+                                          "nav",
+                                          "camera",
+                                          "world",
+                                          "record",
+                                          "trials",
+                                          "timing",
+                                          "link",
+                                          "flight_controller",
+                                          "success_radius_m"};
   for (auto it = root.yaml().begin(); it != root.yaml().end(); ++it) {
     const std::string key = it->first.Scalar();
     if (std::find(std::begin(kSections), std::end(kSections), key) == std::end(kSections)) {
@@ -256,7 +275,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   s.path = path;
   s.name = fs::path(path).stem().string();
   ParamBinder top(root);
-  s.Serialize(&top);  // name, description, physics_rate_hz, duration_s, seed
+  s.Serialize(&top);  // name, description, physics_rate_hz, duration_s, seed, success_radius_m
 
   BindAirframeSection(root, s);
   top.Section("home", s.home);

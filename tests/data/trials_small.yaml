@@ -5,6 +5,7 @@
 description: small trials fixture for the tests
 duration_s: 90
 seed: 7
+success_radius_m: 5
 airframe: {file: ../../data/airframes/phantom.yaml}
 home: {position_m: [10, -20], yaw_deg: 30}
 world: ../../data/worlds/generated.yaml
@@ -30,7 +31,6 @@ mission:
   on_jam: return_home
   return_route: direct
 trials:
-  success_radius_m: 5
   route_beyond_jammer_m: 10
   report_parameter: wind_speed_mps
   vary:

@@ -28,3 +28,27 @@ TEST_CASE("Environment: ISA density", "[physics][environment]") {
   env.ground_altitude_m = 1000.0;
   CHECK(AirDensity(env) == Approx(1.1117).epsilon(1e-4));
 }
+
+TEST_CASE("Environment: wind profiles by height", "[physics][environment]") {
+  WindParams wind;
+  wind.speed_mps = 10.0;
+  // Uniform (the default): the same wind at every height.
+  CHECK(WindProfileFactor(wind, 0.5) == 1.0);
+  CHECK(WindProfileFactor(wind, 300.0) == 1.0);
+  // Log law over open ground (z0 = 0.03 m): the reference height gives the reference
+  // wind; 110 m gives ln(110/0.03)/ln(10/0.03) = 1.4128 of it; below z0 there is none.
+  wind.profile = WindProfile::kLog;
+  CHECK(WindProfileFactor(wind, 10.0) == Approx(1.0));
+  CHECK(WindProfileFactor(wind, 110.0) == Approx(1.4128).epsilon(1e-4));
+  CHECK(WindProfileFactor(wind, 2.0) == Approx(std::log(2.0 / 0.03) / std::log(10.0 / 0.03)));
+  CHECK(WindProfileFactor(wind, 0.02) == 0.0);
+  // Rougher ground slows the low wind more.
+  WindParams rough = wind;
+  rough.roughness_m = 0.5;
+  CHECK(WindProfileFactor(rough, 2.0) < WindProfileFactor(wind, 2.0));
+  // Power law, alpha = 1/7: (110/10)^(1/7) = 1.4085.
+  wind.profile = WindProfile::kPower;
+  wind.exponent = 1.0 / 7.0;
+  CHECK(WindProfileFactor(wind, 110.0) == Approx(1.4085).epsilon(1e-4));
+  CHECK(WindProfileFactor(wind, 0.0) == 0.0);
+}

@@ -265,6 +265,29 @@ TEST_CASE("World: steady wind drags the drone downwind", "[physics][world]") {
   CHECK(t.v_WB.y() > -6.0);  // never faster than the air
 }
 
+TEST_CASE("World: a log wind profile blows harder high than low", "[physics][world]") {
+  AirframeParams airframe;
+  airframe.motor.time_constant_s = 0.0;
+  EnvironmentParams env;
+  env.wind.speed_mps = 8.0;
+  env.wind.direction_from_deg = 0.0;  // from the north
+  env.wind.profile = WindProfile::kLog;
+  env.wind.reference_height_m = 10.0;
+  World high(airframe, env, 0.001, Rng::Stream(1, "t"), {0, 0, 100.0});
+  World low(airframe, env, 0.001, Rng::Stream(1, "t"), {0, 0, 3.0});
+  const double hover = HoverPower(airframe, kG);
+  for (int k = 0; k < 1000; ++k) {
+    high.Step(All(hover));
+    low.Step(All(hover));
+  }
+  // The air moves south at the profile's speed where each body is.
+  CHECK(-high.truth().wind_W.y() == Approx(8.0 * WindProfileFactor(env.wind, high.truth().p_WB.z())));
+  CHECK(-low.truth().wind_W.y() == Approx(8.0 * WindProfileFactor(env.wind, low.truth().p_WB.z())));
+  CHECK(-high.truth().wind_W.y() > 10.0);
+  CHECK(-low.truth().wind_W.y() < 7.0);
+  CHECK(high.truth().v_WB.y() < low.truth().v_WB.y());  // blown south faster up high
+}
+
 namespace {
 bool SameTruth(const Truth& a, const Truth& b) {
   return a.t == b.t && a.p_WB == b.p_WB && a.q_WB.coeffs() == b.q_WB.coeffs() && a.v_WB == b.v_WB &&

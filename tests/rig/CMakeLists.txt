@@ -4,7 +4,7 @@ add_subdirectory(companion)
 
 boomerang_test(rig_tests
   SOURCES config_node_test.cpp scheduler_test.cpp scenario_config_test.cpp scenario_keys_test.cpp trial_test.cpp
-          two_computers_test.cpp
+          two_computers_test.cpp ending_test.cpp
   LINKS boomerang_config boomerang_rig_core boomerang_rig
   LABELS rig)
 

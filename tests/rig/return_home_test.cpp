@@ -42,6 +42,7 @@ void CheckReturnHome(const rig::TrialResult& r) {
                   << r.metrics.value("gps_lost_at_m", -1.0));
   INFO("outcome " << r.outcome << " (" << r.outcome_reason << "), metrics " << r.metrics.dump());
   CHECK(r.outcome == "landed");
+  CHECK(r.ending.kind == "home");
   CHECK(r.home_error_m <= 3.0);
   CHECK(Metric(r, "loc_rmse_m") <= 2.0);
   CHECK(Metric(r, "fix_rate") >= 0.9);
@@ -118,6 +119,34 @@ RETURN_HOME_AUTZEN_JETSON(2)
 RETURN_HOME_AUTZEN_JETSON(3)
 RETURN_HOME_AUTZEN_JETSON(4)
 RETURN_HOME_AUTZEN_JETSON(5)
+
+namespace {
+// The mission's notes of the headway guard (docs/failsafes.md): "wind: ... tilt allowance".
+int TiltRaises(const rig::TrialResult& r) {
+  int n = 0;
+  for (const auto& e : r.events) n += e.reason.find("tilt allowance") != std::string::npos ? 1 : 0;
+  return n;
+}
+}  // namespace
+
+// A 10 m/s wind: beyond the route's 15 deg tilt cap (about 9.5 m/s of airspeed), so the
+// headway guard must raise the allowance, or the drone is blown off its map (it was:
+// a timeout 917 m from home before the guard).
+#define RETURN_HOME_AUTZEN_WIND10(n)                                                                                \
+  TEST_CASE("return_home_autzen_wind10 seed " #n " gets home in a 10 m/s wind", "[mission][autzen][wind]") {        \
+    if (!HaveAutzen()) BOOMERANG_SKIP("the Autzen data pack is not on the data search path");                       \
+    const rig::TrialResult r = Fly("return_home_autzen_wind10", n);                                                 \
+    WARN(r.scenario << " seed " << r.seed << ": " << r.outcome << ", ending " << r.ending.kind << ", home_error_m " \
+                    << r.home_error_m << ", fix_rate " << r.metrics.value("fix_rate", -1.0) << ", tilt raises "     \
+                    << TiltRaises(r));                                                                              \
+    INFO("outcome " << r.outcome << " (" << r.outcome_reason << "), metrics " << r.metrics.dump());                 \
+    CHECK(r.outcome == "landed");                                                                                   \
+    CHECK(r.ending.kind == "home");                                                                                 \
+    CHECK(r.home_error_m <= 5.0);                                                                                   \
+    CHECK(TiltRaises(r) >= 1);                                                                                      \
+  }
+RETURN_HOME_AUTZEN_WIND10(1)
+RETURN_HOME_AUTZEN_WIND10(2)
 
 #define RETURN_HOME_GENERATED(seed)                                                      \
   TEST_CASE("return_home_generated seed " #seed " lands home", "[mission][generated]") { \

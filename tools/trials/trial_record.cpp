@@ -89,8 +89,8 @@ nlohmann::ordered_json RunTrialRecord(const TrialsRunId& run, const SampledTrial
     line["outcome"] = wall_timeout ? std::string("wall_timeout") : r.outcome;
     line["outcome_reason"] =
         wall_timeout ? "stopped after " + ExactNumber(o.wall_timeout_s) + " s of wall time" : r.outcome_reason;
-    line["success"] = !wall_timeout && r.outcome == "landed" && r.home_error_m <= o.success_radius_m;
-    line["fly_away"] = r.home_error_m > o.fly_away_m;
+    line["success"] = !wall_timeout && r.outcome == "landed" && r.home_error_m <= scenario.success_radius_m;
+    line["fly_away"] = r.ending.kind == "fly_away";
     line["home_error_m"] = summary["home_error_m"];
     line["state_hash"] = r.state_hash;
     for (auto it = summary.begin(); it != summary.end(); ++it) {

@@ -21,8 +21,6 @@ struct TrialsRunId {
 };
 
 struct TrialRecordOptions {
-  double success_radius_m = 5.0;
-  double fly_away_m = 50.0;
   double wall_timeout_s = 0.0;        // 0: none
   std::string program = "boomerang";  // how the replay command names the executable
 };

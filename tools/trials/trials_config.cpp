@@ -99,8 +99,6 @@ TrialsParams LoadTrialsParams(const std::string& scenario_path, const std::vecto
   for (const auto& o : overrides) root.ApplyOverride(o);
   TrialsParams p;
   rig::ConfigNode t = root.Child("trials");
-  t.Get("success_radius_m", p.success_radius_m, Range::Positive());
-  t.Get("fly_away_m", p.fly_away_m, Range::Positive());
   t.Get("route_beyond_jammer_m", p.route_beyond_jammer_m, Range::NonNegative());
   t.Get("wall_timeout_s", p.wall_timeout_s, Range::NonNegative());
   t.Get("report_parameter", p.report_parameter);

@@ -19,10 +19,8 @@ struct TrialVariable {
 struct TrialsParams {
   // In the fixed order of TrialVariableNames(), whatever the order in the file.
   std::vector<TrialVariable> vary;
-  // A trial succeeds when it lands within this distance of take-off, m. > 0.
-  double success_radius_m = 5.0;
-  // A trial that ends farther than this from home is a fly-away, m. > 0.
-  double fly_away_m = 50.0;
+  // (A trial succeeds when it lands within the scenario's success_radius_m of take-off;
+  // it is a fly-away when its `ending` is: rig/ending.h.)
   // Where the jammer is placed by distance: the outbound leg goes this much beyond the
   // meeting point, so the drone meets the jammer before its last waypoint, m. >= 0.
   double route_beyond_jammer_m = 150.0;

@@ -92,7 +92,7 @@ void WriteReport(const std::string& dir, const nlohmann::ordered_json& manifest,
   TrialsReportInput in;
   in.title = manifest["scenario_name"].get<std::string>() + ": " + std::to_string(lines.size()) + " trials, seed " +
              std::to_string(manifest["seed"].get<std::uint64_t>());
-  in.success_radius_m = params.success_radius_m;
+  in.success_radius_m = base.success_radius_m;
   in.parameter_name = params.report_parameter;
   for (const TrialVariable& v : params.vary) {
     if (in.parameter_name.empty() && v.name != "world") in.parameter_name = v.name;
@@ -193,8 +193,6 @@ TrialsRunStats RunTrialsPart(const TrialsRunOptions& o, std::vector<nlohmann::or
   stats.to_run = static_cast<int>(todo.size());
 
   TrialRecordOptions record;
-  record.success_radius_m = params.success_radius_m;
-  record.fly_away_m = params.fly_away_m;
   record.wall_timeout_s = params.wall_timeout_s;
   record.program = o.program;
   {
@@ -256,8 +254,10 @@ void WriteTrialsOutputs(const std::string& dir, const nlohmann::ordered_json& ma
   const TrialsParams params = LoadTrialsParams(scenario_path, overrides);
   const int n = manifest["trials"].get<int>();
   const int part = manifest["part"][0].get<int>() - 1, parts = manifest["part"][1].get<int>();
+  const rig::Scenario base = rig::LoadScenario(scenario_path, overrides);
   TrialsSummaryInfo info;
   info.scenario = manifest["scenario_name"].get<std::string>();
+  info.success_radius_m = base.success_radius_m;
   info.seed = manifest["seed"].get<std::uint64_t>();
   info.trials_requested = n;
   std::vector<nlohmann::ordered_json> run_lines;  // this run's N and part
@@ -272,7 +272,7 @@ void WriteTrialsOutputs(const std::string& dir, const nlohmann::ordered_json& ma
   }
   WriteJsonFile(dir + "/summary.json", TrialsSummary(lines, params, info));
 #if BOOMERANG_WITH_EGL
-  WriteReport(dir, manifest, lines, params, rig::LoadScenario(scenario_path, overrides));
+  WriteReport(dir, manifest, lines, params, base);
 #endif
   if (stats) {
     nlohmann::ordered_json run;

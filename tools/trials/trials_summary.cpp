@@ -56,12 +56,14 @@ nlohmann::ordered_json TrialsSummary(std::vector<nlohmann::ordered_json> lines, 
   SortByTrial(lines);
   const int n = static_cast<int>(lines.size());
   int successes = 0, fly_aways = 0;
-  std::map<std::string, int> outcomes;
+  std::map<std::string, int> outcomes, endings, short_reasons;
   std::vector<double> errors;
   for (const auto& l : lines) {
     successes += l.value("success", false) ? 1 : 0;
     fly_aways += l.value("fly_away", false) ? 1 : 0;
     ++outcomes[l.value("outcome", std::string("?"))];
+    if (l.contains("ending")) ++endings[l["ending"].get<std::string>()];
+    if (l.contains("ending_reason")) ++short_reasons[l["ending_reason"].get<std::string>()];
     const double e = HomeError(l);
     if (std::isfinite(e)) errors.push_back(e);
   }
@@ -73,7 +75,7 @@ nlohmann::ordered_json TrialsSummary(std::vector<nlohmann::ordered_json> lines, 
   s["trials_requested"] = info.trials_requested;
   s["trials"] = n;
   s["missing_trials"] = info.missing;
-  s["success_radius_m"] = params.success_radius_m;
+  s["success_radius_m"] = info.success_radius_m;
   s["successes"] = successes;
   s["success_rate"] = n > 0 ? Round(static_cast<double>(successes) / n, 6) : 0.0;
   const auto [lo, hi] = WilsonInterval(successes, n);
@@ -84,8 +86,9 @@ nlohmann::ordered_json TrialsSummary(std::vector<nlohmann::ordered_json> lines, 
   home["r95_m"] = Round(Quantile(errors, 0.95), 4);
   home["max_m"] = errors.empty() ? std::numeric_limits<double>::quiet_NaN() : errors.back();
   s["home_error"] = home;
-  s["fly_away_m"] = params.fly_away_m;
   s["fly_aways"] = fly_aways;
+  s["endings"] = endings;
+  s["short_reasons"] = short_reasons;
   s["crashes"] = outcomes["crashed"];
   s["outcomes"] = outcomes;
   s["time_to_home_ratio"] = Distribution(lines, "time_to_home_ratio", 4);

@@ -21,8 +21,9 @@ std::pair<double, double> WilsonInterval(int k, int n, double z = 1.959963984540
 struct TrialsSummaryInfo {
   std::string scenario;
   std::uint64_t seed = 1;
-  int trials_requested = 0;  // N of the run (all shards together)
-  std::vector<int> missing;  // trial numbers < N with no line (a partial run or merge)
+  int trials_requested = 0;       // N of the run (all shards together)
+  std::vector<int> missing;       // trial numbers < N with no line (a partial run or merge)
+  double success_radius_m = 5.0;  // the scenario's
 };
 
 nlohmann::ordered_json TrialsSummary(std::vector<nlohmann::ordered_json> lines, const TrialsParams& params,

@@ -34,6 +34,7 @@ struct NavTelemetry {
   bool gps_trusted = false;                                 // a fix the nav believes (a fix, and not caught spoofing)
   bool jammed = false;  // the mission has declared the links jammed (or the GPS spoofed)
   NavFrameOrigin frame_origin = NavFrameOrigin::kTakeoff;
+  LandingReason landing = LandingReason::kNone;  // why it is landing where it is, once it is
 };
 
 // What happened to one camera frame in the nav's vision.

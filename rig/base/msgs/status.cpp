@@ -2,6 +2,26 @@
 
 namespace boomerang::msgs {
 
+const char* ToString(LandingReason r) {
+  switch (r) {
+    case LandingReason::kNone:
+      return "";
+    case LandingReason::kHome:
+      return "home";
+    case LandingReason::kRouteEnd:
+      return "route_end";
+    case LandingReason::kNoRoute:
+      return "no_route";
+    case LandingReason::kJamHold:
+      return "jam_hold";
+    case LandingReason::kTimeLimit:
+      return "time_limit";
+    case LandingReason::kWind:
+      return "wind";
+  }
+  return "?";
+}
+
 const char* ToString(NavState s) {
   switch (s) {
     case NavState::kIdle:

@@ -21,7 +21,21 @@ enum class NavState : std::uint8_t {
   kAborted = 7,
 };
 
+// Why the mission is landing where it is (kNone: it has not decided to land). kHome is
+// the planned end; the others land short of home on purpose (summary.json's `ending`).
+enum class LandingReason : std::uint8_t {
+  kNone = 0,
+  kHome = 1,       // back over the take-off point
+  kRouteEnd = 2,   // end_action: land, at the route's last waypoint
+  kNoRoute = 3,    // a mission with no route lands where it took off to
+  kJamHold = 4,    // on_jam: hold, and the hold ran out
+  kTimeLimit = 5,  // max_mission_s reached
+  kWind = 6,       // the headway guard: no progress toward the target against the wind
+};
+
 const char* ToString(NavState s);
+// home, route_end, no_route, jam_hold, time_limit, wind; "" for kNone.
+const char* ToString(LandingReason r);
 const char* ToString(VehicleState s);
 
 // /drone/status/drone. The paper's byte is the state; the rig adds what the companion

@@ -344,3 +344,67 @@ TEST_CASE("A spoofed GPS counts as jamming at once", "[mission]") {
   CHECK(m.events()[2].reason.find("GPS spoofed") != std::string::npos);
   CHECK(m.state() == NavState::kLanded);
 }
+
+TEST_CASE("A failsafe's short landing: lands where the vehicle is, with its reason", "[mission]") {
+  nav::MissionParams p;
+  p.takeoff_height_m = 30;
+  p.route = {{Eigen::Vector3d(200, 0, 30), 0.0}};
+  p.end_action = nav::EndAction::kReturnAndLand;
+  nav::Mission m(p);
+  FakeVehicle v;
+  m.Start(0);
+  msgs::TimeNs t = 0;
+  bool limited = false, landed_short = false;
+  Eigen::Vector2d decided_at = Eigen::Vector2d::Zero();
+  for (int i = 0; i < 40000 && m.state() != NavState::kLanded; ++i) {
+    t += kDtNs;
+    v.Follow(m.Update(v.est, v.Links(), t, kDt), 5.0);
+    if (m.state() == NavState::kOutbound && v.est.p_WB.x() > 50.0 && !limited) {
+      m.LimitHeight(20.0);  // the headway guard's descent: every height capped from now on
+      m.Note(t, "wind: descending");
+      limited = true;
+      CHECK(m.output().destination_W.z() == 20.0);
+      CHECK(m.state() == NavState::kOutbound);
+    }
+    if (limited && !landed_short && v.est.p_WB.x() > 120.0) {
+      CHECK(m.landing_reason() == msgs::LandingReason::kNone);
+      decided_at = v.est.p_WB.head<2>();
+      m.LandShort(v.est, t, "wind: landing short", msgs::LandingReason::kWind);
+      landed_short = true;
+      CHECK(m.state() == NavState::kDescend);
+    }
+  }
+  REQUIRE(m.state() == NavState::kLanded);
+  CHECK(m.landing_reason() == msgs::LandingReason::kWind);
+  CHECK((v.est.p_WB.head<2>() - decided_at).norm() < 0.5);  // in place, not home
+  CHECK(decided_at.x() > 120.0);
+  // The note keeps the mode.
+  const auto note = std::find_if(m.events().begin(), m.events().end(),
+                                 [](const msgs::MissionEvent& e) { return e.reason == "wind: descending"; });
+  REQUIRE(note != m.events().end());
+  CHECK(note->from == NavState::kOutbound);
+  CHECK(note->to == NavState::kOutbound);
+}
+
+TEST_CASE("Each landing says why it lands there", "[mission]") {
+  const auto reason_of = [](nav::MissionParams p) {
+    nav::Mission m(p);
+    FakeVehicle v;
+    m.Start(0);
+    msgs::TimeNs t = 0;
+    for (int i = 0; i < 40000 && m.state() != NavState::kLanded; ++i) {
+      t += kDtNs;
+      v.Follow(m.Update(v.est, v.Links(), t, kDt), 5.0);
+    }
+    return m.landing_reason();
+  };
+  nav::MissionParams p;
+  p.takeoff_height_m = 10;
+  CHECK(reason_of(p) == msgs::LandingReason::kNoRoute);
+  p.route = {{Eigen::Vector3d(30, 0, 10), 0.0}};
+  CHECK(reason_of(p) == msgs::LandingReason::kRouteEnd);
+  p.end_action = nav::EndAction::kReturnAndLand;
+  CHECK(reason_of(p) == msgs::LandingReason::kHome);
+  p.max_mission_s = 5.0;
+  CHECK(reason_of(p) == msgs::LandingReason::kTimeLimit);
+}

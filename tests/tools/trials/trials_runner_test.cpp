@@ -153,7 +153,7 @@ TEST_CASE("The trials section is strict") {
   bad("trials.vary.world_seed={range: [0.5, 3]}", "trials.vary.world_seed.range");
   bad("trials.vary.cruise_altitude_m={list: [1]}", "trials.vary.cruise_altitude_m.list");
   bad("trials.report_parameter=contrast_x", "trials.report_parameter");
-  bad("trials.success_radius_m=0", "trials.success_radius_m");
+  bad("trials.success_radius_m=5", "trials.success_radius_m");  // a scenario key now, at the top
   bad("trials.colour=red", "trials.colour");
 }
 
@@ -203,6 +203,8 @@ TEST_CASE("The summary counts successes, fly-aways and failures and lists the wo
     l["outcome"] = errors[i] < 50 ? "landed" : "timeout";
     l["success"] = errors[i] < 5;
     l["fly_away"] = errors[i] > 50;
+    l["ending"] = errors[i] < 5 ? "home" : (errors[i] > 50 ? "fly_away" : "short");
+    if (errors[i] >= 5 && errors[i] <= 50) l["ending_reason"] = "wind";
     l["home_error_m"] = errors[i];
     l["loc_rmse_m"] = 1.0 + i;
     l["replay"] = "boomerang fly x --seed " + std::to_string(100 + i);
@@ -222,6 +224,10 @@ TEST_CASE("The summary counts successes, fly-aways and failures and lists the wo
   CHECK(s["trials"] == 6);
   CHECK(s["successes"] == 4);
   CHECK(s["fly_aways"] == 1);
+  CHECK(s["endings"]["home"] == 4);
+  CHECK(s["endings"]["fly_away"] == 1);
+  CHECK_FALSE(s["endings"].contains("short"));
+  CHECK(s["short_reasons"].empty());
   CHECK(s["outcomes"]["error"] == 1);
   CHECK(s["missing_trials"] == ordered_json::array({6}));
   CHECK(s["home_error"]["count"] == 5);
