@@ -4,6 +4,7 @@
 add_subdirectory(control)
 add_subdirectory(estimation)
 add_subdirectory(flight_controller)
+add_subdirectory(integrity)
 add_subdirectory(localization)
 add_subdirectory(mapping)
 add_subdirectory(mission)
@@ -11,5 +12,5 @@ add_subdirectory(vision)
 
 boomerang_library(boomerang_nav
   SOURCES flight_stack.cpp visual_navigation.cpp
-  LINKS boomerang_nav_control boomerang_nav_estimation boomerang_nav_mission boomerang_nav_vision
+  LINKS boomerang_nav_control boomerang_nav_estimation boomerang_nav_integrity boomerang_nav_mission boomerang_nav_vision
         boomerang_nav_localization boomerang_nav_mapping boomerang_base)

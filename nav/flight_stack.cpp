@@ -13,6 +13,7 @@ FlightStack::FlightStack(const FlightStackParams& params)
       estimator_(params.estimator),
       mission_(params.mission),
       headway_(params.mission.headway, params.gains.autopilot.max_tilt_rad),
+      health_(params.health),
       autopilot_(params.gains.autopilot),
       stabiliser_(params.gains.stabiliser) {
   const double ratio = params.imu_rate_hz / params.filter_rate_hz;
@@ -44,6 +45,10 @@ const msgs::VisionFrameReport* FlightStack::StartFrame(const msgs::Image& image)
 const msgs::VisionFrameReport* FlightStack::FinishFrame() {
   if (!vision_) return nullptr;
   vision_->Apply(estimator_);
+  if (vision_->fixes_gated() != fixes_gated_seen_) {
+    fixes_gated_seen_ = vision_->fixes_gated();
+    health_.OnMapFixNis(vision_->last_fix_nis());
+  }
   if (estimator_.initialized()) {
     const Eigen::Vector3d w = estimate_.w_WB_B;  // the rate loops keep the newest gyro
     estimate_ = estimator_.Estimate();
@@ -59,6 +64,7 @@ void FlightStack::OnVehicleStatus(const msgs::VehicleStatus& status) {
 }
 
 void FlightStack::OnImu(const msgs::ImuSample& imu) {
+  health_.OnImu(imu);
   // Mean of the samples since the last filter step, stamped with the newest.
   if (imu_accumulated_ == 0) {
     imu_sum_ = imu;
@@ -102,6 +108,7 @@ void FlightStack::RunAutopilot(msgs::TimeNs t) {
   const bool spoofed = vision_ && vision_->spoofing_detected();
   mission_.Update(estimate_, {gps_fix_ && !spoofed, rc_link_, thrust_ratio < 0.5, spoofed}, t, dt);
   GuardHeadway(t);
+  JudgeHealth(t);
   const MissionOutput& out = mission_.output();
   // On the ground before the climb and after touchdown, the vehicle stands still.
   estimator_.SetStationary(!out.motors_enabled);
@@ -144,6 +151,25 @@ void FlightStack::GuardHeadway(msgs::TimeNs t) {
   }
 }
 
+void FlightStack::JudgeHealth(msgs::TimeNs t) {
+  const msgs::NavState s = mission_.state();
+  const bool airborne = s == msgs::NavState::kTakeoff || s == msgs::NavState::kOutbound || s == msgs::NavState::kHold ||
+                        s == msgs::NavState::kReturn || s == msgs::NavState::kDescend;
+  const msgs::FilterCounters& c = estimator_.eskf().counters();
+  NavHealthInputs in;
+  in.t = t;
+  in.flying = airborne && estimate_.p_WB.z() > params_.liftoff_height_m;
+  in.gps_trusted = gps_fix_ && estimator_.gps_trusted();
+  in.horizontal_sigma_m = estimator_.eskf().HorizontalSigma();
+  in.position_fixes = c.gps_position_accepted + c.gps_resets + c.position2d_accepted + c.position2d_resets;
+  in.velocity_fixes = c.velocity2d_accepted + c.gps_velocity_accepted;
+  if (health_.Update(in)) {
+    const msgs::NavHealth& h = health_.status();
+    mission_.Note(
+        t, std::string("nav health: ") + msgs::ToString(h.state) + (h.reason.empty() ? "" : " (" + h.reason + ")"));
+  }
+}
+
 const msgs::MotorCommand& FlightStack::RunStabiliser(msgs::TimeNs t) {
   motors_.t_sample = t;
   if (!mission_.output().motors_enabled) {
@@ -169,6 +195,7 @@ msgs::NavTelemetry FlightStack::Telemetry() const {
   t.jammed = mission_.jammed();
   t.frame_origin = FrameOrigin();
   t.landing = mission_.landing_reason();
+  t.health = health_.status().state;
   return t;
 }
 

@@ -10,6 +10,7 @@
 #include "nav/control/stabiliser.h"
 #include "nav/estimation/estimator.h"
 #include "nav/flight_stack_params.h"
+#include "nav/integrity/nav_health.h"
 #include "nav/mission/headway_guard.h"
 #include "nav/mission/mission.h"
 #include "nav/visual_navigation.h"
@@ -27,8 +28,14 @@ class FlightStack {
   explicit FlightStack(const FlightStackParams& params);
 
   void OnImu(const msgs::ImuSample& imu);
-  void OnMag(const msgs::MagSample& mag) { estimator_.OnMag(mag); }
-  void OnBaro(const msgs::BaroSample& baro) { estimator_.OnBaro(baro); }
+  void OnMag(const msgs::MagSample& mag) {
+    health_.OnMag(mag);
+    estimator_.OnMag(mag);
+  }
+  void OnBaro(const msgs::BaroSample& baro) {
+    health_.OnBaro(baro);
+    estimator_.OnBaro(baro);
+  }
   void OnGps(const msgs::GpsFix& fix);
   void OnRc(const msgs::RcFrame& rc) { rc_link_ = rc.link_ok; }
   // /drone/camera/1: mapping while the GPS is good, map fixes and odometry once it is not.
@@ -55,6 +62,8 @@ class FlightStack {
   const msgs::NavEstimate& estimate() const { return estimate_; }
   const msgs::AttitudeHeightCommand& control() const { return control_; }
   msgs::NavState state() const { return mission_.state(); }
+  // The integrity monitor's judgement of the estimate (nav/integrity/nav_health.h).
+  const msgs::NavHealth& health() const { return health_.status(); }
   msgs::NavStatus Status(msgs::TimeNs t) const { return {t, mission_.state()}; }
 
   // What the nav reports about itself (rig/base/msgs/nav_report.h): its telemetry now,
@@ -75,11 +84,15 @@ class FlightStack {
   msgs::NavFrameOrigin FrameOrigin() const;
   // The wind-beyond-authority failsafe, after the mission's step and before the autopilot's.
   void GuardHeadway(msgs::TimeNs t);
+  // The integrity monitor's step; its changes of state are notes in the mission's events.
+  void JudgeHealth(msgs::TimeNs t);
+  std::int64_t fixes_gated_seen_ = 0;
 
   FlightStackParams params_;
   Estimator estimator_;
   Mission mission_;
   HeadwayGuard headway_;
+  NavHealthMonitor health_;
   PtpAutopilot autopilot_;
   Stabiliser stabiliser_;
   std::unique_ptr<VisualNavigation> vision_;

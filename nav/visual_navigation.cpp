@@ -170,6 +170,10 @@ void VisualNavigation::FuseFix(Estimator& estimator, const msgs::NavEstimate& pr
     return;
   }
   const UpdateStatus st = eskf.UpdatePosition2d(last_fix_.p_W, last_fix_.cov, t);
+  if (st == UpdateStatus::kAccepted || st == UpdateStatus::kRejected) {
+    last_fix_nis_ = eskf.last_nis();
+    ++fixes_gated_;
+  }
   if (st == UpdateStatus::kAccepted) {
     refusals_in_a_row_ = 0;
     ++stats_.fixes_without_gps;

@@ -49,6 +49,9 @@ class VisualNavigation {
   void SetMap(GridMap map);
   const GridMap& map() const { return map_; }
   bool spoofing_detected() const { return spoofing_; }
+  // Map fixes that reached the filter's gate (without GPS), and the NIS of the last.
+  std::int64_t fixes_gated() const { return fixes_gated_; }
+  double last_fix_nis() const { return last_fix_nis_; }
   const msgs::VisionStats& stats() const { return stats_; }
   const PositionFix& last_fix() const { return last_fix_; }
   const msgs::VisionFrameReport& last_frame() const { return outcome_; }
@@ -95,6 +98,8 @@ class VisualNavigation {
   bool spoofing_ = false;
   int spoof_count_ = 0;
   int refusals_in_a_row_ = 0;
+  std::int64_t fixes_gated_ = 0;
+  double last_fix_nis_ = 0.0;
 };
 
 }  // namespace boomerang::nav

@@ -48,14 +48,15 @@ void WriteTrajectoryCsv(const std::string& path, const std::vector<TrajectoryRow
   if (!f) throw std::runtime_error(path + ": cannot write");
   std::fputs(
       "t,x,y,z,vx,vy,vz,roll,pitch,yaw,est_x,est_y,est_z,est_yaw,gps_ok,mode,dest_x,dest_y,dest_z,"
-      "rpm0,rpm1,rpm2,rpm3\n",
+      "rpm0,rpm1,rpm2,rpm3,nav_status\n",
       f);
   for (const auto& r : rows) {
     std::fprintf(f,
                  "%.3f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.5f,%.5f,%.5f,%.4f,%.4f,%.4f,%.5f,%d,%s,%.3f,%.3f,%.3f,"
-                 "%.1f,%.1f,%.1f,%.1f\n",
+                 "%.1f,%.1f,%.1f,%.1f,%s\n",
                  r.t, r.x, r.y, r.z, r.vx, r.vy, r.vz, r.roll, r.pitch, r.yaw, r.est_x, r.est_y, r.est_z, r.est_yaw,
-                 r.gps_ok ? 1 : 0, msgs::ToString(r.mode), r.dest_x, r.dest_y, r.dest_z, r.m0, r.m1, r.m2, r.m3);
+                 r.gps_ok ? 1 : 0, msgs::ToString(r.mode), r.dest_x, r.dest_y, r.dest_z, r.m0, r.m1, r.m2, r.m3,
+                 msgs::ToString(r.nav_status));
   }
   if (std::fclose(f) != 0) throw std::runtime_error(path + ": write failed");
 }

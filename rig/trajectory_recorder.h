@@ -7,6 +7,7 @@
 
 #include "physics/truth.h"
 #include "rig/base/msgs/estimate.h"
+#include "rig/base/msgs/nav_report.h"
 #include "rig/base/msgs/status.h"
 
 namespace boomerang::rig {
@@ -17,7 +18,8 @@ struct TrajectoryRow {
   bool gps_ok = false;
   msgs::NavState mode = msgs::NavState::kIdle;
   double dest_x = 0, dest_y = 0, dest_z = 0;
-  double m0 = 0, m1 = 0, m2 = 0, m3 = 0;  // motor rpm
+  double m0 = 0, m1 = 0, m2 = 0, m3 = 0;                             // motor rpm
+  msgs::NavHealthState nav_status = msgs::NavHealthState::kHealthy;  // the nav's integrity monitor
 };
 
 TrajectoryRow MakeRow(const physics::Truth& truth, const msgs::NavEstimate& est, bool gps_ok, msgs::NavState mode,

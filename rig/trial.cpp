@@ -132,12 +132,15 @@ struct Trial::Impl {
       NoteLandingDecision(msgs::ToString(nav.landing), tr);
     }
     fs.gps_fix = nav.gps_trusted;
+    ObserveHealth(nav.health, tr);
     fs.jammed = nav.jammed;
     metrics.Observe(fs);
     if (options.record_trajectory) {
       msgs::NavEstimate world_est = est;
       world_est.p_WB = est_W;
-      recorder.Add(MakeRow(tr, world_est, fs.gps_fix, fs.mode, destination_W));
+      TrajectoryRow row = MakeRow(tr, world_est, fs.gps_fix, fs.mode, destination_W);
+      row.nav_status = nav.health;
+      recorder.Add(row);
     }
   }
 
@@ -242,6 +245,19 @@ struct Trial::Impl {
     companion_imu_topic->Deliver(tick, [this](const msgs::ImuSample& m) { two->OnCompanionImu(m); });
     delayed_camera_topic->Deliver(tick, [this, t](const msgs::Image& m) { two->OnFrame(m, t); });
     if (const msgs::VisionFrameReport* frame = two->StepCompanion(tick, t)) LogFrame(*frame, tr);
+  }
+
+  // How long the nav judged itself degraded or lost, and when it first did (at the
+  // record rate).
+  void ObserveHealth(msgs::NavHealthState h, const physics::Truth& tr) {
+    const double t = msgs::ToSeconds(tr.t);
+    if (h == msgs::NavHealthState::kDegraded) {
+      ++health_degraded_rows;
+      if (health_first_degraded_s < 0) health_first_degraded_s = t;
+    } else if (h == msgs::NavHealthState::kLost) {
+      ++health_lost_rows;
+      if (health_first_lost_s < 0) health_first_lost_s = t;
+    }
   }
 
   // The first decision to land somewhere, where the vehicle truly was then.
@@ -361,6 +377,12 @@ struct Trial::Impl {
                                 {"gps_resets", fc.gps_resets},
                                 {"accel_clipped_steps", fc.accel_clipped_steps}};
     result.events = report.events;
+    const double row_s = 1.0 / scenario.record.rate_hz;
+    result.metrics["nav_health"] = {{"degraded_s", std::round(1e3 * row_s * health_degraded_rows) / 1e3},
+                                    {"lost_s", std::round(1e3 * row_s * health_lost_rows) / 1e3},
+                                    {"first_degraded_at_s", health_first_degraded_s},
+                                    {"first_lost_at_s", health_first_lost_s},
+                                    {"at_end", msgs::ToString(stack.health().state)}};
     if (options.record_trajectory) result.trajectory = recorder.rows();
     if (camera) {
       result.camera_frames = camera->frames();
@@ -473,6 +495,8 @@ struct Trial::Impl {
   std::int64_t failsafe_engagements = 0, failsafe_ticks = 0;
   msgs::TimeNs failsafe_first_t = -1, failsafe_restored_t = -1;
   LandingDecision landing;
+  std::int64_t health_degraded_rows = 0, health_lost_rows = 0;
+  double health_first_degraded_s = -1.0, health_first_lost_s = -1.0;
   double fc_tilt_sq = 0.0, companion_tilt_sq = 0.0;
   std::int64_t tilt_samples = 0;
   std::unique_ptr<CameraTask> camera;

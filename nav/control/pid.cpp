@@ -16,6 +16,12 @@ Pid::Pid(const PidParams& params) : params_(params) {
   if (p.derivative_lpf_hz > 0.0) lpf_tau_s_ = 1.0 / (2.0 * std::numbers::pi * p.derivative_lpf_hz);
 }
 
+void Pid::SetIntegralLimit(double limit) {
+  params_.integral_limit = limit;
+  clamp_integral_ = params_.ki != 0.0 && std::isfinite(limit);
+  integral_max_ = clamp_integral_ ? limit / std::abs(params_.ki) : 0.0;
+}
+
 void Pid::Reset() {
   integral_ = 0.0;
   prev_x_ = 0.0;

@@ -27,6 +27,8 @@ class Pid {
   // While held, Update leaves the integral as it is (conditional-integration anti-windup
   // for a caller that knows its output is being cut further down the chain).
   void HoldIntegral(bool hold) { hold_integral_ = hold; }
+  // A new cap on the integral term (output units; +inf: none), from the next Update.
+  void SetIntegralLimit(double limit);
 
   const PidParams& params() const { return params_; }
   // The terms of the last Update (before the output clamp), output units. In the

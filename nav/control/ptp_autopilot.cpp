@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -51,6 +52,14 @@ void PtpAutopilot::SetMaxTilt(double max_tilt_rad) {
   if (max_tilt_rad == max_tilt_rad_) return;
   max_tilt_rad_ = max_tilt_rad;
   a_max_ = kGravity * std::tan(max_tilt_rad_);
+  // A wind strong enough to need more tilt needs more trim: the speed loops' integral
+  // (the profile caps it for the winds the gains were tuned in: 1.5 m/s^2 in `tuned`,
+  // which leaves 2.8 m of standing offset in 14 m/s) may take the whole allowance. The
+  // tilt limit's conditional integration (HoldIntegral) still keeps it from winding up.
+  const bool raised = max_tilt_rad_ > params_.max_tilt_rad;
+  const double limit = raised ? std::numeric_limits<double>::infinity() : params_.x_speed.integral_limit;
+  x_speed_.SetIntegralLimit(limit);
+  north_speed_.SetIntegralLimit(raised ? limit : params_.north_speed.integral_limit);
 }
 
 void PtpAutopilot::SetDestination(const Eigen::Vector3d& p_W) {

@@ -35,7 +35,8 @@ class PtpAutopilot {
   void Reset();
 
   // The cap on the commanded tilt from now on (the headway guard raises it in a strong
-  // wind), rad; params().max_tilt_rad until then.
+  // wind), rad; params().max_tilt_rad until then. Above it, the speed loops' integral
+  // is no longer capped (the wind's trim may use the whole allowance).
   void SetMaxTilt(double max_tilt_rad);
   double max_tilt_rad() const { return max_tilt_rad_; }
 

@@ -273,6 +273,7 @@ UpdateStatus Eskf::Correct(const Eigen::Matrix<double, M, 1>& y, const Eigen::Ma
   const Eigen::LLT<Eigen::Matrix<double, M, M>> llt(S);
   if (llt.info() != Eigen::Success) return UpdateStatus::kSkipped;
   const double d2 = y.dot(llt.solve(y));
+  last_nis_ = d2;
   if (!(d2 <= gate_chi2)) return UpdateStatus::kRejected;  // also rejects NaN
   // K = P H^T S^-1, with S^-1 from M vector solves (a solve with a 18-column right-hand
   // side goes through Eigen's general blocked triangular solver).

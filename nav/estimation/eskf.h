@@ -98,6 +98,9 @@ class Eskf {
   double GpsWhiteVariance(double reported_accuracy_m) const;
   const Covariance& covariance() const { return P_; }
   const msgs::FilterCounters& counters() const { return counters_; }
+  // The normalised innovation squared (y^T S^-1 y) of the last update that reached the
+  // gate, accepted or refused: the integrity monitor's consistency test.
+  double last_nis() const { return last_nis_; }
   // GPS position fixes refused by the gate since the last one accepted.
   int gps_rejections_in_a_row() const { return gps_rejections_in_a_row_; }
   const EskfParams& params() const { return params_; }
@@ -133,6 +136,7 @@ class Eskf {
   double b_baro_ = 0.0;
   Eigen::Vector2d b_gps_ = Eigen::Vector2d::Zero();
   Covariance P_ = Covariance::Zero();
+  double last_nis_ = 0.0;
 
   msgs::ImuSample last_imu_;
   StateHistory history_;

@@ -1,6 +1,7 @@
 add_subdirectory(control)
 add_subdirectory(estimation)
 add_subdirectory(flight_controller)
+add_subdirectory(integrity)
 add_subdirectory(localization)
 add_subdirectory(mapping)
 add_subdirectory(mission)

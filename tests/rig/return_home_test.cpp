@@ -148,6 +148,23 @@ int TiltRaises(const rig::TrialResult& r) {
 RETURN_HOME_AUTZEN_WIND10(1)
 RETURN_HOME_AUTZEN_WIND10(2)
 
+// 14 m/s: beyond the airframe's rating. Getting home is not promised; a fly-away is
+// never allowed: it lands home or short of it, by the headway guard's choice.
+#define RETURN_HOME_AUTZEN_WIND14(n)                                                                                 \
+  TEST_CASE("return_home_autzen_wind14 seed " #n " never flies away in a 14 m/s wind", "[mission][autzen][wind]") {  \
+    if (!HaveAutzen()) BOOMERANG_SKIP("the Autzen data pack is not on the data search path");                        \
+    const rig::TrialResult r = Fly("return_home_autzen_wind14", n);                                                  \
+    WARN(r.scenario << " seed " << r.seed << ": " << r.outcome << ", ending " << r.ending.kind << " "                \
+                    << r.ending.reason << ", home_error_m " << r.home_error_m << ", tilt raises " << TiltRaises(r)); \
+    INFO("outcome " << r.outcome << " (" << r.outcome_reason << "), metrics " << r.metrics.dump());                  \
+    CHECK(r.outcome == "landed");                                                                                    \
+    CHECK(r.ending.kind != "fly_away");                                                                              \
+    if (r.ending.kind == "short") CHECK(r.ending.reason == "wind");                                                  \
+    CHECK(TiltRaises(r) >= 3); /* to the full 30 deg */                                                              \
+  }
+RETURN_HOME_AUTZEN_WIND14(1)
+RETURN_HOME_AUTZEN_WIND14(2)
+
 #define RETURN_HOME_GENERATED(seed)                                                      \
   TEST_CASE("return_home_generated seed " #seed " lands home", "[mission][generated]") { \
     const rig::TrialResult r = Fly("return_home_generated", seed);                       \

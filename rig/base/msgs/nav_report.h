@@ -24,6 +24,15 @@ enum class NavFrameOrigin : std::uint8_t {
   kGps = 1,      // the GPS's ENU origin, once a fix has been fused
 };
 
+// The nav's judgement of its own estimate (nav/integrity/nav_health.h).
+enum class NavHealthState : std::uint8_t { kHealthy = 0, kDegraded = 1, kLost = 2 };
+const char* ToString(NavHealthState s);  // healthy, degraded, lost
+
+struct NavHealth {
+  NavHealthState state = NavHealthState::kHealthy;
+  std::string reason;  // why not healthy ("" when healthy), e.g. "no position fix for 12.0 s"
+};
+
 // /drone/nav/telemetry: the nav's state at the step it is read.
 struct NavTelemetry {
   TimeNs t_sample = 0;
@@ -35,6 +44,7 @@ struct NavTelemetry {
   bool jammed = false;  // the mission has declared the links jammed (or the GPS spoofed)
   NavFrameOrigin frame_origin = NavFrameOrigin::kTakeoff;
   LandingReason landing = LandingReason::kNone;  // why it is landing where it is, once it is
+  NavHealthState health = NavHealthState::kHealthy;
 };
 
 // What happened to one camera frame in the nav's vision.

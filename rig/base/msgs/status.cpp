@@ -1,6 +1,20 @@
 #include "rig/base/msgs/status.h"
 
+#include "rig/base/msgs/nav_report.h"
+
 namespace boomerang::msgs {
+
+const char* ToString(NavHealthState s) {
+  switch (s) {
+    case NavHealthState::kHealthy:
+      return "healthy";
+    case NavHealthState::kDegraded:
+      return "degraded";
+    case NavHealthState::kLost:
+      return "lost";
+  }
+  return "?";
+}
 
 const char* ToString(LandingReason r) {
   switch (r) {

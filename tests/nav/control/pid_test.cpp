@@ -186,3 +186,18 @@ TEST_CASE("The integral limit bounds the accumulator whatever the sign of ki", "
     REQUIRE(pid.i_term() == ki * 1.5);  // accumulator held at 3 / |ki|
   }
 }
+
+TEST_CASE("The integral's cap can change in flight", "[pid]") {
+  PidParams p = Gains(0.0, 1.0, 0.0);
+  p.integral_mode = IntegralMode::kPerStep;
+  p.integral_limit = 1.5;
+  Pid pid(p);
+  for (int i = 0; i < 10; ++i) pid.Update(1.0, 0.01);
+  REQUIRE(pid.i_term() == 1.5);
+  pid.SetIntegralLimit(std::numeric_limits<double>::infinity());  // no cap: it goes on integrating
+  for (int i = 0; i < 10; ++i) pid.Update(1.0, 0.01);
+  CHECK(pid.i_term() == 11.5);
+  pid.SetIntegralLimit(4.0);  // a cap again: the accumulator is held to it at once
+  pid.Update(0.0, 0.01);
+  CHECK(pid.i_term() == 4.0);
+}

@@ -242,3 +242,29 @@ TEST_CASE("Paper PtP and stabiliser on the rigid-body model reach a 100 m step",
   REQUIRE(within < 50.0);    // measured 36 s
   REQUIRE(max_height_error < 1.0);
 }
+
+TEST_CASE("PtP's raised tilt allowance: more tilt, and the wind's trim no longer capped", "[ptp]") {
+  // Held 3 m east of the target at rest (a wind it cannot see): the position loop asks
+  // 0.6 x 3 = 1.8 m/s west, the speed loop 2 x 1.8 = 3.6 m/s^2 plus its integral.
+  const auto west_command_after_30s = [](PtpAutopilot& a) {
+    a.SetDestination({0, 0, 5});
+    const msgs::NavEstimate e = At(Eigen::Vector3d(3.0, 0.0, 5.0));
+    for (int i = 0; i < 3000; ++i) a.Update(e, static_cast<msgs::TimeNs>(i) * 10'000'000);
+    return -a.accel_command().x();
+  };
+  // A route allowed 30 deg from the start keeps the profile's 1.5 m/s^2 cap on the trim:
+  // 3.6 + 1.5, short of the 30 deg authority (5.66 m/s^2).
+  PtpAutopilotParams p = TunedGains().autopilot;
+  p.max_tilt_rad = 30.0 * kRadPerDeg;
+  PtpAutopilot planned(p);
+  CHECK(west_command_after_30s(planned) == Approx(3.6 + 1.5).epsilon(1e-6));
+  // Raised to 30 deg by the headway guard from the route's 15: the trim may take it all.
+  p.max_tilt_rad = 15.0 * kRadPerDeg;
+  PtpAutopilot raised(p);
+  raised.SetMaxTilt(30.0 * kRadPerDeg);
+  CHECK(raised.max_tilt_rad() == Approx(30.0 * kRadPerDeg));
+  CHECK(west_command_after_30s(raised) == Approx(kG * std::tan(30.0 * kRadPerDeg)).epsilon(1e-9));
+  // At the route's allowance: capped by the tilt (15 deg: 2.63 m/s^2).
+  PtpAutopilot route(p);
+  CHECK(west_command_after_30s(route) == Approx(kG * std::tan(15.0 * kRadPerDeg)).epsilon(1e-9));
+}
