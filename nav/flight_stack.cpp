@@ -14,6 +14,7 @@ FlightStack::FlightStack(const FlightStackParams& params)
       mission_(params.mission),
       headway_(params.mission.headway, params.gains.autopilot.max_tilt_rad),
       health_(params.health),
+      lost_(params.mission.lost),
       autopilot_(params.gains.autopilot),
       stabiliser_(params.gains.stabiliser) {
   const double ratio = params.imu_rate_hz / params.filter_rate_hz;
@@ -167,6 +168,25 @@ void FlightStack::JudgeHealth(msgs::TimeNs t) {
     const msgs::NavHealth& h = health_.status();
     mission_.Note(
         t, std::string("nav health: ") + msgs::ToString(h.state) + (h.reason.empty() ? "" : " (" + h.reason + ")"));
+  }
+  // The lost-position failsafe acts on the monitor's judgement.
+  const LostPositionGuardParams& lp = params_.mission.lost;
+  switch (lost_.Update(health_.status().state, mission_.state(), t)) {
+    case LostAction::kNone:
+      break;
+    case LostAction::kClimb:
+      mission_.ClimbBy(lp.climb_m);
+      mission_.Note(t, "lost: no support for the position; climbing " + Range::Text(lp.climb_m) + " m and waiting " +
+                           Range::Text(lp.reacquire_s) + " s for a fix");
+      break;
+    case LostAction::kResume:
+      mission_.ClimbBy(0.0);
+      mission_.Note(t, "lost: a fix brought the position back; resuming");
+      break;
+    case LostAction::kLand:
+      mission_.LandShort(estimate_, t, "lost: no fix in " + Range::Text(lp.reacquire_s) + " s; landing in place",
+                         msgs::LandingReason::kLost);
+      break;
   }
 }
 

@@ -12,6 +12,7 @@
 #include "nav/flight_stack_params.h"
 #include "nav/integrity/nav_health.h"
 #include "nav/mission/headway_guard.h"
+#include "nav/mission/lost_position_guard.h"
 #include "nav/mission/mission.h"
 #include "nav/visual_navigation.h"
 #include "rig/base/msgs/control.h"
@@ -93,6 +94,7 @@ class FlightStack {
   Mission mission_;
   HeadwayGuard headway_;
   NavHealthMonitor health_;
+  LostPositionGuard lost_;
   PtpAutopilot autopilot_;
   Stabiliser stabiliser_;
   std::unique_ptr<VisualNavigation> vision_;

@@ -27,7 +27,8 @@ NavHealthMonitor::NavHealthMonitor(const NavHealthParams& params)
     : params_((ValidateParams("nav.health", params), params)),
       imu_stuck_(params.stuck_samples),
       baro_stuck_(params.stuck_samples),
-      mag_stuck_(params.stuck_samples) {}
+      mag_stuck_(params.stuck_samples),
+      nis_(static_cast<std::size_t>(params_.nis_window), 0.0) {}
 
 void NavHealthMonitor::OnImu(const msgs::ImuSample& imu) {
   const Eigen::Vector3d& f = imu.specific_force_B;
@@ -45,16 +46,15 @@ void NavHealthMonitor::OnMag(const msgs::MagSample& mag) {
 
 void NavHealthMonitor::OnMapFixNis(double nis) {
   const double v = std::isfinite(nis) ? std::min(nis, kNisCap) : kNisCap;
-  nis_.push_back(v);
+  if (nis_count_ == nis_.size()) nis_sum_ -= nis_[nis_next_];  // full: the oldest leaves
+  nis_[nis_next_] = v;
   nis_sum_ += v;
-  if (static_cast<int>(nis_.size()) > params_.nis_window) {
-    nis_sum_ -= nis_.front();
-    nis_.pop_front();
-  }
+  nis_next_ = (nis_next_ + 1) % nis_.size();
+  nis_count_ = std::min(nis_count_ + 1, nis_.size());
 }
 
 double NavHealthMonitor::map_fix_nis_mean() const {
-  return nis_.empty() ? 0.0 : nis_sum_ / static_cast<double>(nis_.size());
+  return nis_count_ == 0 ? 0.0 : nis_sum_ / static_cast<double>(nis_count_);
 }
 
 bool NavHealthMonitor::Update(const NavHealthInputs& in) {
@@ -75,46 +75,54 @@ bool NavHealthMonitor::Update(const NavHealthInputs& in) {
     mag_stuck_.Reset();
   }
 
-  std::string lost, degraded;
-  char text[96];
+  unsigned failed = 0;
   if (in.horizontal_sigma_m > params_.lost_sigma_m) {
-    std::snprintf(text, sizeof text, "horizontal sigma %.1f m > %.1f m", in.horizontal_sigma_m, params_.lost_sigma_m);
-    Add(&lost, text);
+    failed |= kSigmaLost;
   } else if (in.horizontal_sigma_m > params_.degraded_sigma_m) {
-    std::snprintf(text, sizeof text, "horizontal sigma %.1f m > %.1f m", in.horizontal_sigma_m,
-                  params_.degraded_sigma_m);
-    Add(&degraded, text);
+    failed |= kSigmaDegraded;
   }
   if (in.flying) {
-    const msgs::TimeNs unaided = in.t - last_aid_t_;
-    const msgs::TimeNs unfixed = in.t - last_position_t_;
-    if (msgs::ToSeconds(unaided) > params_.lost_after_s) {
-      Add(&lost, "no horizontal aiding for " + Seconds(unaided));
-    } else if (msgs::ToSeconds(unfixed) > params_.degraded_after_s) {
-      Add(&degraded, "no position fix for " + Seconds(unfixed));
+    if (msgs::ToSeconds(in.t - last_aid_t_) > params_.lost_after_s) {
+      failed |= kUnaided;
+    } else if (msgs::ToSeconds(in.t - last_position_t_) > params_.degraded_after_s) {
+      failed |= kUnfixed;
     }
   }
-  if (static_cast<int>(nis_.size()) >= params_.nis_window && map_fix_nis_mean() > params_.nis_mean_bound) {
+  if (static_cast<int>(nis_count_) >= params_.nis_window && map_fix_nis_mean() > params_.nis_mean_bound) {
+    failed |= kNisInconsistent;
+  }
+  if (imu_stuck_.stuck()) failed |= kImuStuck;
+  if (baro_stuck_.stuck()) failed |= kBaroStuck;
+  if (mag_stuck_.stuck()) failed |= kMagStuck;
+
+  const msgs::NavHealthState state = (failed & (kSigmaLost | kUnaided)) ? msgs::NavHealthState::kLost
+                                     : failed != 0                      ? msgs::NavHealthState::kDegraded
+                                                                        : msgs::NavHealthState::kHealthy;
+  if (state == status_.state) return false;
+  status_.state = state;
+  status_.reason = Reason(failed, in);
+  return true;
+}
+
+std::string NavHealthMonitor::Reason(unsigned failed, const NavHealthInputs& in) const {
+  std::string reasons;
+  char text[96];
+  if (failed & (kSigmaLost | kSigmaDegraded)) {
+    std::snprintf(text, sizeof text, "horizontal sigma %.1f m > %.1f m", in.horizontal_sigma_m,
+                  failed & kSigmaLost ? params_.lost_sigma_m : params_.degraded_sigma_m);
+    Add(&reasons, text);
+  }
+  if (failed & kUnaided) Add(&reasons, "no horizontal aiding for " + Seconds(in.t - last_aid_t_));
+  if (failed & kUnfixed) Add(&reasons, "no position fix for " + Seconds(in.t - last_position_t_));
+  if (failed & kNisInconsistent) {
     std::snprintf(text, sizeof text, "map fixes inconsistent (mean NIS %.1f > %.1f)", map_fix_nis_mean(),
                   params_.nis_mean_bound);
-    Add(&degraded, text);
+    Add(&reasons, text);
   }
-  if (imu_stuck_.stuck()) Add(&degraded, "IMU stuck");
-  if (baro_stuck_.stuck()) Add(&degraded, "barometer stuck");
-  if (mag_stuck_.stuck()) Add(&degraded, "magnetometer stuck");
-
-  msgs::NavHealth now;
-  if (!lost.empty()) {
-    now.state = msgs::NavHealthState::kLost;
-    now.reason = degraded.empty() ? lost : lost + "; " + degraded;
-  } else if (!degraded.empty()) {
-    now.state = msgs::NavHealthState::kDegraded;
-    now.reason = degraded;
-  }
-  // A change of state is news; within a state, the reason's numbers tick on quietly.
-  const bool changed = now.state != status_.state;
-  status_ = std::move(now);
-  return changed;
+  if (failed & kImuStuck) Add(&reasons, "IMU stuck");
+  if (failed & kBaroStuck) Add(&reasons, "barometer stuck");
+  if (failed & kMagStuck) Add(&reasons, "magnetometer stuck");
+  return reasons;
 }
 
 }  // namespace boomerang::nav

@@ -10,8 +10,8 @@
 //             the filter (their mean NIS past its bound), or a sensor stuck;
 //   healthy   otherwise.
 #include <cstdint>
-#include <deque>
 #include <string>
+#include <vector>
 
 #include "nav/integrity/nav_health_params.h"
 #include "nav/integrity/stuck_detector.h"
@@ -42,20 +42,36 @@ class NavHealthMonitor {
   // Each map fix offered to the filter: its NIS (2 dof), refused ones included.
   void OnMapFixNis(double nis);
 
-  // Judges the status; true when it changed (status().reason then says why).
+  // Judges the status; true when it changed (status().reason then says why; it is the
+  // reason as of the change).
   bool Update(const NavHealthInputs& in);
   const msgs::NavHealth& status() const { return status_; }
   // The mean NIS of the window's map fixes (0 before any).
   double map_fix_nis_mean() const;
 
  private:
+  // Which checks fail this step (a bit each); the reason text is only written when the
+  // state changes, so a steady state allocates nothing.
+  enum Check : unsigned {
+    kSigmaLost = 1u << 0,
+    kSigmaDegraded = 1u << 1,
+    kUnaided = 1u << 2,
+    kUnfixed = 1u << 3,
+    kNisInconsistent = 1u << 4,
+    kImuStuck = 1u << 5,
+    kBaroStuck = 1u << 6,
+    kMagStuck = 1u << 7,
+  };
+  std::string Reason(unsigned failed, const NavHealthInputs& in) const;
+
   NavHealthParams params_;
   msgs::NavHealth status_;
   StuckDetector<6> imu_stuck_;
   StuckDetector<1> baro_stuck_;
   StuckDetector<3> mag_stuck_;
   bool flying_ = false;
-  std::deque<double> nis_;
+  std::vector<double> nis_;  // a ring of the last nis_window values
+  std::size_t nis_next_ = 0, nis_count_ = 0;
   double nis_sum_ = 0.0;
   std::int64_t position_fixes_ = -1, velocity_fixes_ = -1;
   msgs::TimeNs last_position_t_ = -1, last_aid_t_ = -1;

@@ -25,8 +25,13 @@ const HeadwayAdvice& HeadwayGuard::Update(const msgs::NavEstimate& est, const Ei
   if (!judged || !est.position_valid || target_W != target_W_) {
     target_W_ = target_W;
     Restart();
+    grace_until_ = t + msgs::FromSeconds(params_.window_s);
     return advice_;
   }
+  // A new target: the vehicle may be turning around from full speed the other way
+  // (the return's first seconds), which is not a loss of headway. Judged from a window
+  // later.
+  if (t < grace_until_) return advice_;
   const double distance = (target_W - est.p_WB.head<2>()).norm();
   if (!window_.empty() && t - window_.back().t < kSamplePeriodNs) return advice_;
   window_.push_back({t, distance});

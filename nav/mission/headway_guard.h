@@ -55,6 +55,7 @@ class HeadwayGuard {
   HeadwayAdvice advice_;
   std::vector<Sample> window_;  // one sample a second, oldest first
   Eigen::Vector2d target_W_ = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
+  msgs::TimeNs grace_until_ = 0;  // no samples before this (a target's first window)
   bool descending_ = false;
   bool landing_ = false;
   int raises_ = 0;

@@ -27,7 +27,12 @@ void Mission::Transition(NavState to, msgs::TimeNs t, std::string reason) {
 
 void Mission::FlyTo(const Eigen::Vector3d& p_W) {
   out_.destination_W = p_W;
-  out_.destination_W.z() = std::min(p_W.z(), max_height_m_);
+  out_.destination_W.z() = std::min(p_W.z(), max_height_m_) + climb_m_;
+}
+
+void Mission::ClimbBy(double climb_m) {
+  if (out_.state != NavState::kDescend) out_.destination_W.z() += climb_m - climb_m_;
+  climb_m_ = climb_m;
 }
 
 void Mission::Note(msgs::TimeNs t, std::string reason) {
@@ -75,7 +80,8 @@ void Mission::StartDescent(const msgs::NavEstimate& est, msgs::TimeNs t, std::st
 }
 
 void Mission::StartReturn(const msgs::NavEstimate& est, msgs::TimeNs t, std::string reason) {
-  const double height = std::max(out_.destination_W.z(), est.p_WB.z());
+  // The heights planned without a failsafe's climb (FlyTo adds it while it lasts).
+  const double height = std::max(out_.destination_W.z(), est.p_WB.z()) - climb_m_;
   return_path_.clear();
   if (params_.return_route == ReturnRoute::kRetrace) {
     // The waypoints reached so far, last first, at the return height.

@@ -64,6 +64,8 @@ class Mission {
   // on, and a landing where the vehicle is, short of its target.
   void Note(msgs::TimeNs t, std::string reason);
   void LimitHeight(double max_height_m);
+  // Every height flown raised by this much from now on (0 ends a climb).
+  void ClimbBy(double climb_m);
   void LandShort(const msgs::NavEstimate& est, msgs::TimeNs t, std::string reason, msgs::LandingReason why);
 
  private:
@@ -93,6 +95,7 @@ class Mission {
   msgs::TimeNs home_reached_t_ = -1;
   msgs::LandingReason landing_reason_ = msgs::LandingReason::kNone;
   double max_height_m_ = std::numeric_limits<double>::infinity();
+  double climb_m_ = 0.0;
 };
 
 }  // namespace boomerang::nav

@@ -5,6 +5,7 @@
 
 #include "nav/mission/headway_guard_params.h"
 #include "nav/mission/land_detector_params.h"
+#include "nav/mission/lost_position_guard_params.h"
 #include "rig/base/params.h"
 
 namespace boomerang::nav {
@@ -61,6 +62,7 @@ struct MissionParams {
   LandDetectorParams land;       // the touchdown test (its keys sit beside these)
   double max_mission_s = 600.0;  // the nav aborts (lands in place) past this, s
   HeadwayGuardParams headway;    // the wind-beyond-authority failsafe (`headway:`)
+  LostPositionGuardParams lost;  // the lost-position failsafe (`lost:`)
 
   template <class Archive>
   void Serialize(Archive* a) {
@@ -81,6 +83,7 @@ struct MissionParams {
     a->Inline(land);
     a->Visit("max_mission_s", max_mission_s, "s", Range::Positive());
     a->Section("headway", headway);
+    a->Section("lost", lost);
   }
 };
 

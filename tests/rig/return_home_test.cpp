@@ -165,6 +165,29 @@ RETURN_HOME_AUTZEN_WIND10(2)
 RETURN_HOME_AUTZEN_WIND14(1)
 RETURN_HOME_AUTZEN_WIND14(2)
 
+// The map made useless (the camera dark from the jam on): the nav must notice it is lost
+// and land near where it noticed, not fly on (a timeout 1613 m from home before the
+// lost-position failsafe).
+TEST_CASE("return_home_autzen_dark: lost without the camera, it lands short instead of flying away",
+          "[mission][autzen][lost]") {
+  if (!HaveAutzen()) BOOMERANG_SKIP("the Autzen data pack is not on the data search path");
+  const rig::TrialResult r = Fly("return_home_autzen_dark", 1);
+  INFO("outcome " << r.outcome << " (" << r.outcome_reason << "), metrics " << r.metrics.dump());
+  const nlohmann::json& health = r.metrics.at("nav_health");
+  WARN("dark seed 1: " << r.outcome << ", ending " << r.ending.kind << " " << r.ending.reason << ", lost at "
+                       << health.at("first_lost_at_s") << " s, landed " << r.ending.from_decision_m
+                       << " m from where it decided, " << r.home_error_m << " m from home");
+  CHECK(r.outcome == "landed");
+  CHECK(r.ending.kind == "short");
+  CHECK(r.ending.reason == "lost");
+  // Lost within lost_after_s (90 s) of the last frame (128 s); degraded 10 s after it.
+  CHECK(health.at("first_degraded_at_s").get<double>() == Approx(138.0).margin(0.5));
+  CHECK(health.at("first_lost_at_s").get<double>() <= 128.0 + 90.0);
+  // It decides 30 s after (reacquire_s) and lands within the bound of docs/failsafes.md.
+  CHECK(r.ending.decided_at_s == Approx(health.at("first_lost_at_s").get<double>() + 30.0).margin(0.1));
+  CHECK(r.ending.from_decision_m < 400.0);
+}
+
 #define RETURN_HOME_GENERATED(seed)                                                      \
   TEST_CASE("return_home_generated seed " #seed " lands home", "[mission][generated]") { \
     const rig::TrialResult r = Fly("return_home_generated", seed);                       \

@@ -32,6 +32,8 @@ const char* ToString(LandingReason r) {
       return "time_limit";
     case LandingReason::kWind:
       return "wind";
+    case LandingReason::kLost:
+      return "lost";
   }
   return "?";
 }

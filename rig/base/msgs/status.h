@@ -31,10 +31,11 @@ enum class LandingReason : std::uint8_t {
   kJamHold = 4,    // on_jam: hold, and the hold ran out
   kTimeLimit = 5,  // max_mission_s reached
   kWind = 6,       // the headway guard: no progress toward the target against the wind
+  kLost = 7,       // the lost-position failsafe: no fix came back to support the estimate
 };
 
 const char* ToString(NavState s);
-// home, route_end, no_route, jam_hold, time_limit, wind; "" for kNone.
+// home, route_end, no_route, jam_hold, time_limit, wind, lost; "" for kNone.
 const char* ToString(LandingReason r);
 const char* ToString(VehicleState s);
 

@@ -51,7 +51,7 @@ TEST_CASE("Headway guard: blown back, it raises the tilt, descends, then lands",
   nav::HeadwayGuard guard(p, kBaseTilt);
   // Blown back at 0.5 m/s; once told to descend, it sinks at 2 m/s to the floor.
   double descend_from = -1.0;
-  const Run run = Fly(guard, -0.5, 150.0, [&](double s) {
+  const Run run = Fly(guard, -0.5, 160.0, [&](double s) {
     if (guard.descending() && descend_from < 0) descend_from = s;
     return descend_from < 0 ? 110.0 : std::max(40.0, 110.0 - 2.0 * (s - descend_from));
   });
@@ -59,11 +59,11 @@ TEST_CASE("Headway guard: blown back, it raises the tilt, descends, then lands",
                                            HeadwayAction::kRaiseTilt, HeadwayAction::kDescend, HeadwayAction::kLand};
   REQUIRE(run.actions == want);
   CHECK(run.final_tilt == Approx(30.0 * kRadPerDeg));
-  // One window to notice, one per step after it; the landing waits for the floor
-  // (35 s down from 110 m at 2 m/s) and one window there.
-  CHECK(run.at_s[0] == Approx(8.0).margin(0.05));
-  CHECK(run.at_s[1] == Approx(16.0).margin(1.05));
-  CHECK(run.at_s[3] == Approx(32.0).margin(3.1));
+  // A window of grace for the new target, one to notice, one per step after it; the
+  // landing waits for the floor (35 s down from 110 m at 2 m/s) and one window there.
+  CHECK(run.at_s[0] == Approx(16.0).margin(0.05));
+  CHECK(run.at_s[1] == Approx(24.0).margin(1.05));
+  CHECK(run.at_s[3] == Approx(40.0).margin(3.1));
   CHECK(run.at_s[4] > run.at_s[3] + 35.0);
   CHECK(run.at_s[4] < run.at_s[3] + 35.0 + 2 * p.window_s + 1.0);
 }
@@ -76,6 +76,22 @@ TEST_CASE("Headway guard: slow near the target is not lost headway", "[mission][
   // The same speed 100 m out is lost headway.
   nav::HeadwayGuard far({}, kBaseTilt);
   CHECK_FALSE(Fly(far, 0.3, 20.0, level, 100.0).actions.empty());
+}
+
+TEST_CASE("Headway guard: turning around for a new target is not lost headway", "[mission][headway]") {
+  // The return's first seconds: moving away at 10 m/s, braking at 2.6 m/s^2 (15 deg),
+  // then closing at 10 m/s. Over the first 8 s it barely closes at all.
+  nav::HeadwayGuard guard({}, kBaseTilt);
+  const Eigen::Vector2d target(-1000.0, 0.0);
+  msgs::NavEstimate est;
+  est.position_valid = true;
+  est.p_WB = Eigen::Vector3d(0, 0, 110);
+  double v = 10.0;  // east, away from the target
+  for (msgs::TimeNs t = 0; t < 40'000'000'000; t += kStepNs) {
+    v = std::max(-10.0, v - 2.6 * 0.01);
+    est.p_WB.x() += v * 0.01;
+    CHECK(guard.Update(est, target, true, t).action == HeadwayAction::kNone);
+  }
 }
 
 TEST_CASE("Headway guard: off, or not judged, it never acts", "[mission][headway]") {

@@ -408,3 +408,31 @@ TEST_CASE("Each landing says why it lands there", "[mission]") {
   p.max_mission_s = 5.0;
   CHECK(reason_of(p) == msgs::LandingReason::kTimeLimit);
 }
+
+TEST_CASE("A failsafe's climb raises every height until it ends", "[mission]") {
+  nav::MissionParams p;
+  p.takeoff_height_m = 30;
+  p.route = {{Eigen::Vector3d(100, 0, 30), 0.0}, {Eigen::Vector3d(100, 100, 30), 0.0}};
+  nav::Mission m(p);
+  FakeVehicle v;
+  m.Start(0);
+  msgs::TimeNs t = 0;
+  bool climbed = false, ended = false;
+  for (int i = 0; i < 40000 && m.state() != NavState::kLanded; ++i) {
+    t += kDtNs;
+    v.Follow(m.Update(v.est, v.Links(), t, kDt), 5.0);
+    if (!climbed && m.state() == NavState::kOutbound) {
+      m.ClimbBy(20.0);
+      climbed = true;
+      CHECK(m.output().destination_W.z() == 50.0);
+    }
+    if (climbed && !ended && m.waypoint_index() == 1) {
+      CHECK(m.output().destination_W.z() == 50.0);  // the next waypoint's height, raised
+      m.ClimbBy(0.0);
+      ended = true;
+      CHECK(m.output().destination_W.z() == 30.0);
+    }
+  }
+  CHECK(ended);
+  CHECK(m.state() == NavState::kLanded);
+}
