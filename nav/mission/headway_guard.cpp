@@ -8,6 +8,8 @@ namespace boomerang::nav {
 namespace {
 constexpr double kRadToDeg = 57.29577951308232;
 constexpr msgs::TimeNs kSamplePeriodNs = 1'000'000'000;  // one window sample a second
+// Faster than this when its target changes, the vehicle gets a window of grace.
+constexpr double kMovingMps = 2.0;
 }  // namespace
 
 HeadwayGuard::HeadwayGuard(const HeadwayGuardParams& params, double base_tilt_rad)
@@ -25,12 +27,14 @@ const HeadwayAdvice& HeadwayGuard::Update(const msgs::NavEstimate& est, const Ei
   if (!judged || !est.position_valid || target_W != target_W_) {
     target_W_ = target_W;
     Restart();
-    grace_until_ = t + msgs::FromSeconds(params_.window_s);
+    // A new target while moving: the vehicle may be turning around from full speed the
+    // other way (the return's first seconds), which is not a loss of headway; judged
+    // from a window later. From rest (the take-off) at once: a wind that blows it off
+    // its take-off point must be met before it has gone far.
+    const bool moving = est.v_WB.head<2>().norm() > kMovingMps;
+    grace_until_ = moving ? t + msgs::FromSeconds(params_.window_s) : t;
     return advice_;
   }
-  // A new target: the vehicle may be turning around from full speed the other way
-  // (the return's first seconds), which is not a loss of headway. Judged from a window
-  // later.
   if (t < grace_until_) return advice_;
   const double distance = (target_W - est.p_WB.head<2>()).norm();
   if (!window_.empty() && t - window_.back().t < kSamplePeriodNs) return advice_;

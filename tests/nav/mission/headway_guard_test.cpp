@@ -59,11 +59,11 @@ TEST_CASE("Headway guard: blown back, it raises the tilt, descends, then lands",
                                            HeadwayAction::kRaiseTilt, HeadwayAction::kDescend, HeadwayAction::kLand};
   REQUIRE(run.actions == want);
   CHECK(run.final_tilt == Approx(30.0 * kRadPerDeg));
-  // A window of grace for the new target, one to notice, one per step after it; the
-  // landing waits for the floor (35 s down from 110 m at 2 m/s) and one window there.
-  CHECK(run.at_s[0] == Approx(16.0).margin(0.05));
-  CHECK(run.at_s[1] == Approx(24.0).margin(1.05));
-  CHECK(run.at_s[3] == Approx(40.0).margin(3.1));
+  // One window to notice (no grace: the target was set at rest), one per step after it;
+  // the landing waits for the floor (35 s down from 110 m at 2 m/s) and one window there.
+  CHECK(run.at_s[0] == Approx(8.0).margin(0.05));
+  CHECK(run.at_s[1] == Approx(16.0).margin(1.05));
+  CHECK(run.at_s[3] == Approx(32.0).margin(3.1));
   CHECK(run.at_s[4] > run.at_s[3] + 35.0);
   CHECK(run.at_s[4] < run.at_s[3] + 35.0 + 2 * p.window_s + 1.0);
 }
@@ -87,9 +87,11 @@ TEST_CASE("Headway guard: turning around for a new target is not lost headway", 
   est.position_valid = true;
   est.p_WB = Eigen::Vector3d(0, 0, 110);
   double v = 10.0;  // east, away from the target
+  est.v_WB.x() = v;
   for (msgs::TimeNs t = 0; t < 40'000'000'000; t += kStepNs) {
     v = std::max(-10.0, v - 2.6 * 0.01);
     est.p_WB.x() += v * 0.01;
+    est.v_WB.x() = v;
     CHECK(guard.Update(est, target, true, t).action == HeadwayAction::kNone);
   }
 }
