@@ -57,9 +57,9 @@ void PtpAutopilot::SetMaxTilt(double max_tilt_rad) {
   // which leaves 2.8 m of standing offset in 14 m/s) may take the whole allowance. The
   // tilt limit's conditional integration (HoldIntegral) still keeps it from winding up.
   const bool raised = max_tilt_rad_ > params_.max_tilt_rad;
-  const double limit = raised ? std::numeric_limits<double>::infinity() : params_.x_speed.integral_limit;
-  x_speed_.SetIntegralLimit(limit);
-  north_speed_.SetIntegralLimit(raised ? limit : params_.north_speed.integral_limit);
+  constexpr double kNoCap = std::numeric_limits<double>::infinity();
+  x_speed_.SetIntegralLimit(raised ? kNoCap : params_.x_speed.integral_limit);
+  north_speed_.SetIntegralLimit(raised ? kNoCap : params_.north_speed.integral_limit);
 }
 
 void PtpAutopilot::SetDestination(const Eigen::Vector3d& p_W) {

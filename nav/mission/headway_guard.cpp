@@ -54,7 +54,6 @@ const HeadwayAdvice& HeadwayGuard::Update(const msgs::NavEstimate& est, const Ei
   if (advice_.max_tilt_rad < params_.max_tilt_rad - 1e-9) {
     advice_.max_tilt_rad = std::min(params_.max_tilt_rad, advice_.max_tilt_rad + params_.tilt_step_rad);
     advice_.action = HeadwayAction::kRaiseTilt;
-    ++raises_;
     std::snprintf(text, sizeof text, "wind: %.2f m/s toward the target %.0f m away; tilt allowance %.1f -> %.1f deg",
                   progress, distance, tilt_deg, advice_.max_tilt_rad * kRadToDeg);
   } else if (!descending_ && above_floor) {

@@ -42,7 +42,6 @@ class HeadwayGuard {
 
   double max_tilt_rad() const { return advice_.max_tilt_rad; }
   bool descending() const { return descending_; }
-  int raises() const { return raises_; }
 
  private:
   struct Sample {
@@ -58,7 +57,6 @@ class HeadwayGuard {
   msgs::TimeNs grace_until_ = 0;  // no samples before this (a target's first window)
   bool descending_ = false;
   bool landing_ = false;
-  int raises_ = 0;
 };
 
 }  // namespace boomerang::nav

@@ -251,7 +251,8 @@ void WriteTrialsOutputs(const std::string& dir, const nlohmann::ordered_json& ma
   WriteSortedResults(dir + "/results.jsonl", lines);
   const std::string scenario_path = manifest["scenario"].get<std::string>();
   const auto overrides = manifest["overrides"].get<std::vector<std::string>>();
-  const TrialsParams params = LoadTrialsParams(scenario_path, overrides);
+  // Read (and so checked) whether or not a report is drawn.
+  [[maybe_unused]] const TrialsParams params = LoadTrialsParams(scenario_path, overrides);
   const int n = manifest["trials"].get<int>();
   const int part = manifest["part"][0].get<int>() - 1, parts = manifest["part"][1].get<int>();
   const rig::Scenario base = rig::LoadScenario(scenario_path, overrides);
@@ -270,7 +271,7 @@ void WriteTrialsOutputs(const std::string& dir, const nlohmann::ordered_json& ma
   for (int i = 0; i < n; ++i) {
     if (i % parts == part && !have.count(i)) info.missing.push_back(i);
   }
-  WriteJsonFile(dir + "/summary.json", TrialsSummary(lines, params, info));
+  WriteJsonFile(dir + "/summary.json", TrialsSummary(lines, info));
 #if BOOMERANG_WITH_EGL
   WriteReport(dir, manifest, lines, params, base);
 #endif

@@ -51,8 +51,8 @@ double HomeError(const nlohmann::ordered_json& l) {
 }
 }  // namespace
 
-nlohmann::ordered_json TrialsSummary(std::vector<nlohmann::ordered_json> lines, const TrialsParams& params,
-                                     const TrialsSummaryInfo& info, int worst_count) {
+nlohmann::ordered_json TrialsSummary(std::vector<nlohmann::ordered_json> lines, const TrialsSummaryInfo& info,
+                                     int worst_count) {
   SortByTrial(lines);
   const int n = static_cast<int>(lines.size());
   int successes = 0, fly_aways = 0;

@@ -26,7 +26,7 @@ struct TrialsSummaryInfo {
   double success_radius_m = 5.0;  // the scenario's
 };
 
-nlohmann::ordered_json TrialsSummary(std::vector<nlohmann::ordered_json> lines, const TrialsParams& params,
-                                     const TrialsSummaryInfo& info, int worst_count = 10);
+nlohmann::ordered_json TrialsSummary(std::vector<nlohmann::ordered_json> lines, const TrialsSummaryInfo& info,
+                                     int worst_count = 10);
 
 }  // namespace boomerang::tools::trials

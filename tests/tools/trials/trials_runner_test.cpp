@@ -216,11 +216,10 @@ TEST_CASE("The summary counts successes, fly-aways and failures and lists the wo
   err["outcome"] = "error";
   err["success"] = false;
   lines.push_back(err);
-  boomerang::tools::trials::TrialsParams params;
   boomerang::tools::trials::TrialsSummaryInfo info;
   info.trials_requested = 7;
   info.missing = {6};
-  const ordered_json s = boomerang::tools::trials::TrialsSummary(lines, params, info, 3);
+  const ordered_json s = boomerang::tools::trials::TrialsSummary(lines, info, 3);
   CHECK(s["trials"] == 6);
   CHECK(s["successes"] == 4);
   CHECK(s["fly_aways"] == 1);
