@@ -1,5 +1,6 @@
 #include "nav/flight_stack.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -14,6 +15,7 @@ FlightStack::FlightStack(const FlightStackParams& params)
       mission_(params.mission),
       headway_(params.mission.headway, params.gains.autopilot.max_tilt_rad),
       health_(params.health),
+      motor_monitor_(params.motors),
       lost_(params.mission.lost),
       autopilot_(params.gains.autopilot),
       stabiliser_(params.gains.stabiliser) {
@@ -46,6 +48,8 @@ const msgs::VisionFrameReport* FlightStack::StartFrame(const msgs::Image& image)
 const msgs::VisionFrameReport* FlightStack::FinishFrame() {
   if (!vision_) return nullptr;
   vision_->Apply(estimator_);
+  const msgs::VisionFrameReport& frame = vision_->last_frame();
+  health_.OnFrame(frame.repeated, frame.processed, frame.features);
   if (vision_->fixes_gated() != fixes_gated_seen_) {
     fixes_gated_seen_ = vision_->fixes_gated();
     health_.OnMapFixNis(vision_->last_fix_nis());
@@ -59,6 +63,7 @@ const msgs::VisionFrameReport* FlightStack::FinishFrame() {
 }
 
 void FlightStack::OnVehicleStatus(const msgs::VehicleStatus& status) {
+  last_status_t_ = status.t_sample;
   rc_link_ = status.rc_link_ok;
   thrust_from_status_ = true;
   status_thrust_ratio_ = status.thrust_ratio;
@@ -164,11 +169,18 @@ void FlightStack::JudgeHealth(msgs::TimeNs t) {
   in.horizontal_sigma_m = estimator_.eskf().HorizontalSigma();
   in.position_fixes = c.gps_position_accepted + c.gps_resets + c.position2d_accepted + c.position2d_resets;
   in.velocity_fixes = c.velocity2d_accepted + c.gps_velocity_accepted;
+  in.gyro_bias_radps = estimator_.eskf().gyro_bias().lpNorm<Eigen::Infinity>();
+  in.accel_bias_mps2 = estimator_.eskf().accel_bias().lpNorm<Eigen::Infinity>();
+  in.baro_refusals = c.baro_rejected + c.baro_resets;
+  in.gps_refusals = c.gps_position_rejected + c.gps_resets;
+  in.motor_failing = motor_monitor_.failing();
+  flying_ = in.flying;
   if (health_.Update(in)) {
     const msgs::NavHealth& h = health_.status();
     mission_.Note(
         t, std::string("nav health: ") + msgs::ToString(h.state) + (h.reason.empty() ? "" : " (" + h.reason + ")"));
   }
+  GuardFaults(t);
   // The lost-position failsafe acts on the monitor's judgement.
   const LostPositionGuardParams& lp = params_.mission.lost;
   switch (lost_.Update(health_.status().state, mission_.state(), t)) {
@@ -190,6 +202,54 @@ void FlightStack::JudgeHealth(msgs::TimeNs t) {
   }
 }
 
+void FlightStack::GuardFaults(msgs::TimeNs t) {
+  const FaultFailsafeParams& p = params_.mission.faults;
+  if (!p.enabled) return;
+  const std::uint32_t checks = health_.status().checks;
+  const bool mag_bad = checks & (msgs::kCheckMagStuck | msgs::kCheckMagSilent | msgs::kCheckMagImplausible);
+  const bool baro_bad = checks & msgs::kCheckBaroStuck;
+  if (p.exclude_mag && mag_bad != mag_excluded_) {
+    mag_excluded_ = mag_bad;
+    estimator_.ExcludeMag(mag_bad);
+    mission_.Note(t, mag_bad ? "sensor failsafe: magnetometer left out of the filter"
+                             : "sensor failsafe: magnetometer back in the filter");
+  }
+  if (p.exclude_baro && baro_bad != baro_excluded_) {
+    baro_excluded_ = baro_bad;
+    estimator_.ExcludeBaro(baro_bad);
+    mission_.Note(t, baro_bad ? "sensor failsafe: barometer left out of the filter"
+                              : "sensor failsafe: barometer back in the filter");
+  }
+  if (fault_landing_ || !flying_) {
+    critical_failing_since_ = -1;
+    return;
+  }
+  if (motor_monitor_.failing()) {
+    fault_landing_ = true;
+    autopilot_.SetMaxTilt(std::min(params_.gains.autopilot.max_tilt_rad, p.motor_max_tilt_deg * kRadPerDeg));
+    mission_.LandShort(estimate_, t,
+                       "motor failsafe: motor " + std::to_string(motor_monitor_.failing_motor()) +
+                           " not giving its thrust; landing in place",
+                       msgs::LandingReason::kMotor);
+    return;
+  }
+  // On a companion the barometer comes over the link with the flight controller's status:
+  // a barometer silent while the status is too is the link's silence (the command-loss
+  // failsafe's business), not the barometer's.
+  const bool link_quiet = thrust_from_status_ && msgs::ToSeconds(t - last_status_t_) > params_.health.silent_after_s;
+  const std::uint32_t critical = msgs::kCheckImuStuck | msgs::kCheckImuSilent | msgs::kCheckBaroStuck |
+                                 (link_quiet ? 0u : static_cast<std::uint32_t>(msgs::kCheckBaroSilent));
+  if (!(checks & critical)) {
+    critical_failing_since_ = -1;
+    return;
+  }
+  if (critical_failing_since_ < 0) critical_failing_since_ = t;
+  if (msgs::ToSeconds(t - critical_failing_since_) < p.critical_after_s) return;
+  fault_landing_ = true;
+  mission_.LandShort(estimate_, t, "sensor failsafe: " + msgs::NavCheckNames(checks & critical) + "; landing in place",
+                     msgs::LandingReason::kSensor);
+}
+
 const msgs::MotorCommand& FlightStack::RunStabiliser(msgs::TimeNs t) {
   motors_.t_sample = t;
   if (!mission_.output().motors_enabled) {
@@ -201,6 +261,7 @@ const msgs::MotorCommand& FlightStack::RunStabiliser(msgs::TimeNs t) {
     return motors_;
   }
   motors_ = stabiliser_.Update(estimate_, control_, t);
+  motor_monitor_.Observe(motors_, flying_);
   return motors_;
 }
 

@@ -10,6 +10,7 @@
 #include "nav/control/stabiliser.h"
 #include "nav/estimation/estimator.h"
 #include "nav/flight_stack_params.h"
+#include "nav/integrity/motor_monitor.h"
 #include "nav/integrity/nav_health.h"
 #include "nav/mission/headway_guard.h"
 #include "nav/mission/lost_position_guard.h"
@@ -87,6 +88,10 @@ class FlightStack {
   void GuardHeadway(msgs::TimeNs t);
   // The integrity monitor's step; its changes of state are notes in the mission's events.
   void JudgeHealth(msgs::TimeNs t);
+  // The sensor and motor failsafes on the monitor's checks: exclude a failing
+  // magnetometer or barometer, land in place without the IMU or the barometer, or with a
+  // motor failing.
+  void GuardFaults(msgs::TimeNs t);
   std::int64_t fixes_gated_seen_ = 0;
 
   FlightStackParams params_;
@@ -94,6 +99,7 @@ class FlightStack {
   Mission mission_;
   HeadwayGuard headway_;
   NavHealthMonitor health_;
+  MotorMonitor motor_monitor_;
   LostPositionGuard lost_;
   PtpAutopilot autopilot_;
   Stabiliser stabiliser_;
@@ -109,7 +115,12 @@ class FlightStack {
   bool rc_link_ = false;
   bool thrust_from_status_ = false;  // a flight controller reports the thrust (two computers)
   double status_thrust_ratio_ = 0.0;
+  msgs::TimeNs last_status_t_ = -1;  // the flight controller's last status (two computers)
   msgs::TimeNs initialized_at_ = -1;
+  bool flying_ = false;                       // in the air, as JudgeHealth last judged it
+  msgs::TimeNs critical_failing_since_ = -1;  // a critical sensor's check failing since
+  bool mag_excluded_ = false, baro_excluded_ = false;
+  bool fault_landing_ = false;  // the sensor or motor failsafe has decided
   msgs::TimeNs last_autopilot_t_ = -1;
 };
 

@@ -3,6 +3,7 @@
 // so a scenario can hold one without pulling in the nav stack.
 #include "nav/control/gain_profile.h"
 #include "nav/estimation/estimator_params.h"
+#include "nav/integrity/motor_monitor_params.h"
 #include "nav/integrity/nav_health_params.h"
 #include "nav/mission/mission_params.h"
 #include "nav/visual_navigation_params.h"
@@ -16,6 +17,7 @@ struct FlightStackParams {
   MissionParams mission;
   VisualNavigationParams vision;  // off unless the rig turns it on with the camera
   NavHealthParams health;         // the integrity monitor (`nav.health:`)
+  MotorMonitorParams motors;      // motor-failure detection (`nav.motors:`)
   // The filter propagates at this rate on the mean of the IMU samples in between (PX4's
   // EKF2 does the same): covariance propagation at 1 kHz would cost more than the
   // physics. Must divide the IMU rate.
@@ -34,6 +36,7 @@ struct FlightStackParams {
     a->Visit("liftoff_height_m", liftoff_height_m, "m", Range::NonNegative());
     a->Section("vision", vision);
     a->Section("health", health);
+    a->Section("motors", motors);
   }
 };
 

@@ -67,6 +67,7 @@ void VisualNavigation::Process(const msgs::Image& frame, const Estimator& estima
   outcome_ = msgs::VisionFrameReport{};
   outcome_.t = t;
   outcome_.gps_good = gps_good;
+  outcome_.repeated = fingerprint_.Repeats(frame.pixels);
   if (!estimator.initialized()) return;
   had_gps_ = had_gps_ || gps_good;
 
@@ -74,6 +75,13 @@ void VisualNavigation::Process(const msgs::Image& frame, const Estimator& estima
   if (!At(estimator, t, &pred)) {
     odometry_.Reset();
     outcome_.reason = "older than the filter's state history";
+    return;
+  }
+  // A frame bit for bit the last one (a frozen camera or driver) says nothing new, and
+  // in the air a working camera never repeats itself: refused unlooked at.
+  if (outcome_.repeated && pred.p_WB.z() >= params_.min_map_height_m) {
+    odometry_.Reset();
+    outcome_.reason = "frozen: the same pixels as the last frame";
     return;
   }
   // What this frame is for, known before any pixel is looked at. With the GPS good, a

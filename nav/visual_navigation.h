@@ -20,6 +20,7 @@
 #include "nav/localization/visual_odometry.h"
 #include "nav/mapping/grid_map.h"
 #include "nav/vision/camera_intrinsics.h"
+#include "nav/vision/frame_fingerprint.h"
 #include "nav/vision/vision_frontend.h"
 #include "nav/visual_navigation_params.h"
 #include "rig/base/msgs/image.h"
@@ -92,6 +93,7 @@ class VisualNavigation {
   msgs::VisionFrameReport outcome_;
   msgs::VisionStats stats_;
   PendingFrame pending_;
+  FrameFingerprint fingerprint_;
   std::uint32_t frame_index_ = 0;
   std::uint32_t min_age_frames_ = 0;
   bool had_gps_ = false;

@@ -95,12 +95,13 @@ const Truth& World::Step(const std::array<double, msgs::kMotorCount>& motor_powe
   for (int i = 0; i < msgs::kMotorCount; ++i) {
     Motor& motor = motors_[i];
     motor.Step(motor_power[i], dt_s_);
-    const double f = motor.Thrust();
+    // (A healthy motor's factor is exactly 1: the products are the unfaulted values.)
+    const double f = motor.Thrust() * motor_factor_[i];
     const Eigen::Vector3d& p_BM = mounts_[i].p_BM;
     thrust += f;
     torque_B.setX(torque_B.x() + p_BM.y() * f);
     torque_B.setY(torque_B.y() - p_BM.x() * f);
-    torque_B.setZ(torque_B.z() - mounts_[i].spin_direction * motor.ReactionTorque());
+    torque_B.setZ(torque_B.z() - mounts_[i].spin_direction * motor.ReactionTorque() * motor_factor_[i]);
   }
   body.applyTorque(R_WB * torque_B);
 

@@ -57,6 +57,10 @@ class World {
   // airframe.h) and returns the truth after it.
   const Truth& Step(const std::array<double, msgs::kMotorCount>& motor_power);
 
+  // A motor's health (a fault injected by the rig): its thrust and its reaction torque
+  // times factor (a damaged propeller, a weak ESC); 1 healthy, 0 stopped.
+  void SetMotorFactor(int motor, double factor) { motor_factor_[motor] = factor; }
+
   // The truth after the last step (before the first: the initial state, at rest).
   const Truth& truth() const { return truth_; }
   std::int64_t tick() const { return tick_; }
@@ -85,6 +89,7 @@ class World {
   double air_density_;
   std::unique_ptr<BulletScene> scene_;
   std::array<Motor, msgs::kMotorCount> motors_;
+  std::array<double, msgs::kMotorCount> motor_factor_{1.0, 1.0, 1.0, 1.0};
   MotorMounts mounts_;
   bool turbulence_enabled_;
   DrydenTurbulence turbulence_;

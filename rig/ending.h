@@ -4,9 +4,12 @@
 //   short     elsewhere, where the flight software chose to land: a failsafe or the
 //             mission's own plan (its reason: wind, jam_hold, time_limit, route_end,
 //             no_route, command_loss), with the distance from where it decided;
-//   fly_away  anything else that ended away from home: the vehicle landed, crashed or
-//             timed out where nothing chose to put it (usually where it wrongly
-//             believed home was).
+//   crashed   the vehicle fell away from home where nothing had chosen to land it (a
+//             fault the airframe cannot fly through: a dead motor, a gyro gone wrong);
+//   fly_away  anything else that ended away from home: the vehicle landed or timed out
+//             where nothing chose to put it (usually where it wrongly believed home was).
+// A crash after a failsafe's decision to land stays `short` (outcome crashed says how the
+// descent ended).
 // `outcome` (landed, crashed, timeout, aborted) says how it ended; this says where.
 #include <Eigen/Core>
 #include <string>
@@ -22,7 +25,7 @@ struct LandingDecision {
 };
 
 struct Ending {
-  std::string kind;               // home, short, fly_away
+  std::string kind;               // home, short, crashed, fly_away
   std::string reason;             // short: why it landed there; empty otherwise
   double decided_at_s = -1.0;     // short: when it decided
   double from_decision_m = -1.0;  // short: horizontal distance from the decision point to the end, m
@@ -31,6 +34,6 @@ struct Ending {
 // end_W and home_W are truth, world frame; the decision's reason `home` never makes a
 // short landing (it lands short of home only by error: a fly-away).
 Ending ClassifyEnding(const Eigen::Vector2d& end_W, const Eigen::Vector2d& home_W, double success_radius_m,
-                      const LandingDecision& decision);
+                      const LandingDecision& decision, bool crashed = false);
 
 }  // namespace boomerang::rig

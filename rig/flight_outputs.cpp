@@ -1,5 +1,6 @@
 #include "rig/flight_outputs.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -8,6 +9,30 @@
 #include "rig/trajectory_plot.h"
 
 namespace boomerang::rig {
+
+nlohmann::json FaultsJson(const std::vector<FaultRecord>& faults) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const FaultRecord& f : faults) {
+    nlohmann::json j;
+    j["name"] = f.name;
+    j["component"] = NameOf(kFaultComponentNames, f.component);
+    j["type"] = NameOf(kFaultTypeNames, f.type);
+    if (f.component == FaultComponent::kMotor) j["motor"] = f.motor;
+    j["severity"] = f.severity;
+    j["size"] = f.size;
+    j["start_s"] = f.start_s;
+    j["started"] = f.started;
+    j["end_s"] = f.end_s;
+    j["detected"] = f.detected_at_s >= 0.0;
+    j["detected_at_s"] = f.detected_at_s;
+    if (f.detected_at_s >= 0.0) {
+      j["detection_delay_s"] = std::round(1e3 * (f.detected_at_s - f.start_s)) / 1e3;
+      j["detected_by"] = f.detected_by;
+    }
+    list.push_back(j);
+  }
+  return list;
+}
 
 nlohmann::json SummaryJson(const Scenario& scenario, const TrialResult& r) {
   nlohmann::json j;
@@ -26,6 +51,7 @@ nlohmann::json SummaryJson(const Scenario& scenario, const TrialResult& r) {
     j["short_decided_at_s"] = r.ending.decided_at_s;
     j["short_from_decision_m"] = r.ending.from_decision_m;
   }
+  if (!r.faults.empty()) j["faults"] = FaultsJson(r.faults);
   j["gain_profile"] = scenario.gain_profile;
   for (auto it = r.metrics.begin(); it != r.metrics.end(); ++it) j[it.key()] = it.value();
   if (r.camera_frames > 0) {
@@ -49,14 +75,29 @@ void WriteFlightOutputs(const std::string& dir, const Scenario& scenario, const 
   }
   {
     std::ofstream f(dir + "/events.jsonl");
+    // The nav's events and the faults' starts, ends and detections, in time order (the
+    // nav's first at the same time).
+    std::vector<std::pair<double, nlohmann::json>> lines;
     for (const auto& e : r.events) {
       nlohmann::json j;
       j["t"] = msgs::ToSeconds(e.t);
       j["from"] = msgs::ToString(e.from);
       j["to"] = msgs::ToString(e.to);
       j["reason"] = e.reason;
-      f << j.dump() << "\n";
+      lines.emplace_back(msgs::ToSeconds(e.t), std::move(j));
     }
+    for (const FaultEvent& e : r.fault_events) {
+      lines.emplace_back(msgs::ToSeconds(e.t),
+                         nlohmann::json{{"t", msgs::ToSeconds(e.t)}, {"fault", e.fault}, {"event", e.what}});
+    }
+    for (const FaultRecord& fr : r.faults) {
+      if (fr.detected_at_s < 0.0) continue;
+      lines.emplace_back(
+          fr.detected_at_s,
+          nlohmann::json{{"t", fr.detected_at_s}, {"fault", fr.name}, {"event", "detected"}, {"by", fr.detected_by}});
+    }
+    std::stable_sort(lines.begin(), lines.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (const auto& [t, j] : lines) f << j.dump() << "\n";
     nlohmann::json end;
     end["t"] = r.sim_time_s;
     end["outcome"] = r.outcome;

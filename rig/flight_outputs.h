@@ -10,6 +10,8 @@
 namespace boomerang::rig {
 
 nlohmann::json SummaryJson(const Scenario& scenario, const TrialResult& result);
+// summary.json's `faults`: each injected fault's record (rig/faults/fault_injector.h).
+nlohmann::json FaultsJson(const std::vector<FaultRecord>& faults);
 void WriteFlightOutputs(const std::string& dir, const Scenario& scenario, const TrialResult& result);
 
 }  // namespace boomerang::rig

@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "nav/flight_controller/flight_controller_params.h"
 #include "nav/flight_stack_params.h"
@@ -20,6 +21,7 @@
 #include "render/world_params.h"
 #include "rig/base/params.h"
 #include "rig/companion/timing_params.h"
+#include "rig/faults/fault_params.h"
 #include "rig/link/serial_link_params.h"
 
 namespace boomerang::rig {
@@ -73,7 +75,8 @@ struct CameraCalibrationError {
 };
 
 // No frames reach the nav from start_s for duration_s (a failed link or a lens
-// covered): the nav must bridge it on inertial dead reckoning.
+// covered): the nav must bridge it on inertial dead reckoning. The camera's `off` fault
+// by another name: LoadScenario adds it to the scenario's faults.
 struct CameraBlackout {
   double start_s = 0.0;
   double duration_s = 0.0;
@@ -141,6 +144,8 @@ struct Scenario {
   TimingParams timing;
   link::SerialLinkParams link;
   nav::FlightControllerParams flight_controller;
+  // Injected faults (rig/faults/fault_params.h, docs/faults.md), in the order they act.
+  std::vector<FaultParams> faults;
 
   // The keys of the scenario's top level itself; each section has its own list, bound by
   // LoadScenario (rig/config/scenario_config.cpp), and documented by `boomerang params`.
@@ -154,6 +159,7 @@ struct Scenario {
     a->Visit("duration_s", duration_s, "s", Range::Between(1e-3, 1e6));
     a->Visit("seed", seed);
     a->Visit("success_radius_m", success_radius_m, "m", Range::Positive());
+    a->Items("faults", faults);
   }
 };
 

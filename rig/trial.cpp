@@ -16,6 +16,7 @@
 #include "rig/bus.h"
 #include "rig/camera_task.h"
 #include "rig/clock.h"
+#include "rig/faults/fault_injector.h"
 #include "rig/flight_metrics.h"
 #include "rig/rate.h"
 #include "rig/state_hash.h"
@@ -29,6 +30,23 @@ namespace topics = msgs::topics;
 
 std::int64_t LatencyTicks(msgs::TimeNs latency_ns, msgs::TimeNs tick_ns) {
   return (latency_ns + tick_ns / 2) / tick_ns;
+}
+
+FaultRates RatesOf(const Scenario& s) {
+  FaultRates r;
+  r.imu_hz = s.sensors.imu.rate_hz;
+  r.mag_hz = s.sensors.magnetometer.rate_hz;
+  r.baro_hz = s.sensors.barometer.rate_hz;
+  r.gps_hz = s.sensors.gps.rate_hz;
+  r.rc_hz = s.sensors.rc.rate_hz;
+  r.camera_hz = s.camera.params.rate_hz;
+  return r;
+}
+
+// The landing reasons that are a failsafe's (a sign the nav noticed a fault), not the
+// mission's own plan.
+bool IsFailsafe(const std::string& reason) {
+  return reason == "wind" || reason == "lost" || reason == "sensor" || reason == "motor" || reason == "command_loss";
 }
 }  // namespace
 
@@ -48,6 +66,7 @@ struct Trial::Impl {
         jammer(s.jammer),
         spoofer(s.spoofer),
         stack(s.nav),
+        faults(s.faults, trial_seed, RatesOf(s)),
         imu_rate("imu", s.sensors.imu.rate_hz, s.physics_rate_hz),
         mag_rate("magnetometer", s.sensors.magnetometer.rate_hz, s.physics_rate_hz),
         baro_rate("barometer", s.sensors.barometer.rate_hz, s.physics_rate_hz),
@@ -72,11 +91,10 @@ struct Trial::Impl {
     }
     if (options.record_trajectory) recorder.Reserve(static_cast<std::size_t>(s.duration_s * s.record.rate_hz) + 1);
     if (camera) result.vision_log.reserve(static_cast<std::size_t>(s.duration_s * s.camera.params.rate_hz) + 1);
-    blackout_start = msgs::FromSeconds(s.camera.blackout.start_s);
-    blackout_end = blackout_start + msgs::FromSeconds(s.camera.blackout.duration_s);
     if (!options.map_in.empty()) stack.LoadMap(options.map_in);
     if (s.timing.two_computers()) {
       two = std::make_unique<TwoComputers>(s, seed, stack, timing);
+      if (!faults.empty()) two->SetFaults(&faults);
       companion_imu = std::make_unique<physics::Imu>(s.sensors.imu, Rng::Stream(seed, "companion_imu"));
       companion_imu_topic = std::make_unique<Topic<msgs::ImuSample>>(topics::kImu, 0);
       // The frame reaches the companion's memory after the camera's readout and driver.
@@ -128,9 +146,12 @@ struct Trial::Impl {
     fs.destination = Eigen::Vector3d(destination.x() - nav_home.x(), destination.y() - nav_home.y(), destination.z());
     fs.p_est_nav = Eigen::Vector3d(est.p_WB.x() - nav_home.x(), est.p_WB.y() - nav_home.y(), est.p_WB.z());
     fs.mode = nav.mode;
+    const char* failsafe = nullptr;
     if (nav.landing != msgs::LandingReason::kNone && landing.reason.empty()) {
       NoteLandingDecision(msgs::ToString(nav.landing), tr);
+      if (IsFailsafe(landing.reason)) failsafe = landing.reason.c_str();
     }
+    if (!faults.empty()) faults.ObserveNav(tr.t, stack.health().checks, failsafe);
     fs.gps_fix = nav.gps_trusted;
     ObserveHealth(nav.health, tr);
     fs.jammed = nav.jammed;
@@ -168,30 +189,47 @@ struct Trial::Impl {
 
   // 1 one physics step; the clock and the truth's hash follow it.
   const physics::Truth& StepPhysics() {
+    if (!faults.empty()) {
+      for (int i = 0; i < msgs::kMotorCount; ++i) world.SetMotorFactor(i, faults.MotorFactor(i));
+    }
     const physics::Truth& tr = world.Step(motors.power);
     clock.Advance();
     HashTruth(tr);
     return tr;
   }
 
-  // 3 a frame is due (the camera on, its rate, no blackout: then no frame is taken).
-  bool CameraDue(std::int64_t tick, msgs::TimeNs t) const {
-    return camera && camera_rate.Due(tick) && !(t >= blackout_start && t < blackout_end);
-  }
+  // 3 a frame is due (the camera on, its rate, and no fault keeping it from being taken).
+  bool CameraDue(std::int64_t tick, msgs::TimeNs t) { return camera && camera_rate.Due(tick) && faults.CameraTakes(t); }
 
   // 2 the sensors due this tick, onto their topics (with two computers, the companion's
   // own IMU beside the FC's).
   void PublishSensors(const physics::Truth& tr, std::int64_t tick) {
     const msgs::TimeNs t = tr.t;
     jammer.Observe(tr.p_WB, t);
+    faults.Update(t);
+    // Each sample through the faults on its sensor (the companion's IMU is hardware of
+    // its own: the IMU faults are the flight controller's).
     if (imu_rate.Due(tick)) {
-      imu_topic.Publish(imu.Sample(tr), tick);
+      msgs::ImuSample m = imu.Sample(tr);
+      if (faults.Imu(&m)) imu_topic.Publish(m, tick);
       if (companion_imu) companion_imu_topic->Publish(companion_imu->Sample(tr), tick);
     }
-    if (mag_rate.Due(tick)) mag_topic.Publish(mag.Sample(tr), tick);
-    if (baro_rate.Due(tick)) baro_topic.Publish(baro.Sample(tr), tick);
-    if (gps_rate.Due(tick)) gps_topic.Publish(spoofer.Apply(gps.Sample(tr, jammer.JamsGps(tr.p_WB, t))), tick);
-    if (rc_rate.Due(tick)) rc_topic.Publish(rc.Sample(tr, jammer.JamsRc(tr.p_WB, t), false), tick);
+    if (mag_rate.Due(tick)) {
+      msgs::MagSample m = mag.Sample(tr);
+      if (faults.Mag(&m)) mag_topic.Publish(m, tick);
+    }
+    if (baro_rate.Due(tick)) {
+      msgs::BaroSample m = baro.Sample(tr);
+      if (faults.Baro(&m)) baro_topic.Publish(m, tick);
+    }
+    if (gps_rate.Due(tick)) {
+      msgs::GpsFix m = spoofer.Apply(gps.Sample(tr, jammer.JamsGps(tr.p_WB, t)));
+      if (faults.Gps(&m)) gps_topic.Publish(m, tick);
+    }
+    if (rc_rate.Due(tick)) {
+      msgs::RcFrame m = rc.Sample(tr, jammer.JamsRc(tr.p_WB, t), false);
+      if (faults.Rc(&m)) rc_topic.Publish(m, tick);
+    }
   }
 
   // The ideal timing: one flight stack, every message delivered the tick it is sent, the
@@ -201,7 +239,8 @@ struct Trial::Impl {
     // 3 camera: the frame shares the task's buffer; it is delivered this same tick.
     // A blackout: no frame is taken, none reaches the nav.
     if (CameraDue(tick, t)) {
-      camera_topic.Publish(camera->Capture(tr), tick);
+      msgs::Image frame;
+      if (faults.Image(camera->Capture(tr), &frame)) camera_topic.Publish(frame, tick);
     }
 
     // 4 nav: messages in a fixed topic order, then the control tasks due.
@@ -226,8 +265,8 @@ struct Trial::Impl {
     const msgs::TimeNs t = tr.t;
     // 3 camera, on the companion's CSI: the frame arrives after the camera's latency, a
     // copy of its own (the task's buffer is drawn over by the next frame)
-    if (CameraDue(tick, t)) {
-      const msgs::Image& m = camera->Capture(tr);
+    msgs::Image m;
+    if (CameraDue(tick, t) && faults.Image(camera->Capture(tr), &m)) {
       delayed_camera_topic->Publish(msgs::Image{m.t_sample, m.pixels.clone()}, tick);
     }
 
@@ -366,7 +405,8 @@ struct Trial::Impl {
     result.ticks = clock.tick();
     result.home_error_m = (tr.p_WB - home_W).head<2>().norm();
     result.home_W = home_W.head<2>();
-    result.ending = ClassifyEnding(tr.p_WB.head<2>(), home_W.head<2>(), scenario.success_radius_m, landing);
+    result.ending = ClassifyEnding(tr.p_WB.head<2>(), home_W.head<2>(), scenario.success_radius_m, landing,
+                                   result.outcome == "crashed");
     result.metrics = metrics.Summary();
     const msgs::NavReport report = stack.Report();
     // What the filter refused or had to reset: a healthy flight shows few.
@@ -377,6 +417,8 @@ struct Trial::Impl {
                                 {"gps_resets", fc.gps_resets},
                                 {"accel_clipped_steps", fc.accel_clipped_steps}};
     result.events = report.events;
+    result.faults = faults.records();
+    result.fault_events = faults.events();
     const double row_s = 1.0 / scenario.record.rate_hz;
     result.metrics["nav_health"] = {{"degraded_s", std::round(1e3 * row_s * health_degraded_rows) / 1e3},
                                     {"lost_s", std::round(1e3 * row_s * health_lost_rows) / 1e3},
@@ -421,6 +463,7 @@ struct Trial::Impl {
     };
     m["link"] = {{"fc_to_companion", link_json(d)}, {"companion_to_fc", link_json(u)}};
     const std::int64_t sent = d.sent + u.sent;
+    m["link"]["fault_dropped"] = two->fault_dropped();
     m["link_loss_rate"] =
         sent > 0 ? std::round(1e5 * static_cast<double>(sent - d.delivered - u.delivered) / sent) / 1e5 : 0.0;
     m["fc_failsafe"] = {{"engagements", failsafe_engagements},
@@ -477,6 +520,7 @@ struct Trial::Impl {
   physics::Jammer jammer;
   physics::GpsSpoofer spoofer;
   nav::FlightStack stack;
+  FaultInjector faults;
   TaskRate imu_rate, mag_rate, baro_rate, gps_rate, rc_rate, autopilot_rate, stabiliser_rate, record_rate;
   Topic<msgs::ImuSample> imu_topic;
   Topic<msgs::MagSample> mag_topic;
@@ -501,7 +545,6 @@ struct Trial::Impl {
   std::int64_t tilt_samples = 0;
   std::unique_ptr<CameraTask> camera;
   TaskRate camera_rate;
-  msgs::TimeNs blackout_start = 0, blackout_end = 0;
   msgs::MotorCommand motors;
   std::int64_t end_tick;
   Eigen::Vector3d home_W = Eigen::Vector3d::Zero();

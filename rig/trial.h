@@ -11,6 +11,7 @@
 
 #include "rig/base/msgs/nav_report.h"
 #include "rig/ending.h"
+#include "rig/faults/fault_injector.h"
 #include "rig/scenario.h"
 #include "rig/timing_log.h"
 #include "rig/trajectory_recorder.h"
@@ -31,6 +32,8 @@ struct TrialResult {
   std::int64_t ticks = 0;
   nlohmann::json metrics;
   std::vector<msgs::MissionEvent> events;
+  std::vector<FaultRecord> faults;        // each injected fault: when, how big, when noticed
+  std::vector<FaultEvent> fault_events;   // their starts and ends
   std::vector<TrajectoryRow> trajectory;  // world frame
   std::int64_t camera_frames = 0;
   std::string camera_backend;                 // the EGL backend that drew them

@@ -55,13 +55,30 @@ TwoComputers::TwoComputers(const Scenario& s, std::uint64_t seed, nav::FlightSta
 
 template <class Msg>
 void TwoComputers::Send(link::LinkedTopic<Msg>& topic, const Msg& m, msgs::TimeNs t, link::SerialLink& wire) {
-  const link::LinkTransfer x = topic.Publish(m, t, wire);
+  msgs::TimeNs fault_delay = 0;
+  if (faults_) {
+    // A link fault takes the message before the wire (a cut cable, a connector making
+    // and breaking contact) or holds it (a stalled driver).
+    if (faults_->LinkDown() || faults_->LinkDrops()) {
+      ++fault_dropped_;
+      TimingRow row;
+      row.kind = TimingKind::kLink;
+      row.topic = topic.name();
+      row.t_capture = row.t_start = row.t_end = t;
+      row.dropped = true;
+      row.reason = "fault";
+      log_.Add(row);
+      return;
+    }
+    fault_delay = msgs::FromSeconds(faults_->LinkDelay_s());
+  }
+  const link::LinkTransfer x = topic.Publish(m, t, wire, fault_delay);
   TimingRow row;
   row.kind = TimingKind::kLink;
   row.topic = topic.name();
   row.t_capture = x.t_send;
   row.t_start = x.t_start;
-  row.t_end = x.t_arrival;
+  row.t_end = x.t_arrival + fault_delay;
   row.dropped = x.drop != link::LinkDrop::kNone;
   row.reason = row.dropped ? link::ToString(x.drop) : "";
   row.bytes = x.frame_bytes;

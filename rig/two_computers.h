@@ -21,6 +21,7 @@
 #include "rig/base/msgs/status.h"
 #include "rig/companion/compute_model.h"
 #include "rig/companion/frame_pipeline.h"
+#include "rig/faults/fault_injector.h"
 #include "rig/link/link_budget.h"
 #include "rig/link/linked_topic.h"
 #include "rig/link/serial_link.h"
@@ -57,6 +58,11 @@ class TwoComputers {
   // finished (its report, or null), the autopilot and its status when due.
   const msgs::VisionFrameReport* StepCompanion(std::int64_t tick, msgs::TimeNs t);
 
+  // The scenario's link faults act on every message sent from now (null: none).
+  void SetFaults(FaultInjector* faults) { faults_ = faults; }
+  // Messages a link fault took (off, intermittent), both directions.
+  std::int64_t fault_dropped() const { return fault_dropped_; }
+
   const nav::FlightController& flight_controller() const { return fc_; }
   const link::SerialLink& downlink() const { return down_; }
   const link::SerialLink& uplink() const { return up_; }
@@ -69,6 +75,8 @@ class TwoComputers {
 
   nav::FlightStack& companion_;
   TimingLog& log_;
+  FaultInjector* faults_ = nullptr;
+  std::int64_t fault_dropped_ = 0;
   nav::FlightController fc_;
   link::SerialLink down_;  // FC -> companion
   link::SerialLink up_;    // companion -> FC

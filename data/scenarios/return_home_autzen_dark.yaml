@@ -24,7 +24,8 @@ control:
 camera:
   enabled: true
   rate_hz: 10
-  blackout: {start_s: 128, duration_s: 10000}  # dark from the jam on
+faults:
+  - {component: camera, type: "off", start_s: 128}  # dark from the jam on, to the end (docs/faults.md)
 mission:
   takeoff_height_m: 110
   climb_speed_mps: 3

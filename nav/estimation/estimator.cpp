@@ -88,6 +88,7 @@ void Estimator::OnMag(const msgs::MagSample& mag) {
   t_latest_ = std::max(t_latest_, mag.t_sample);
   if (!params_.use_mag) return;
   if (eskf_.initialized()) {
+    if (mag_excluded_) return;
     eskf_.UpdateMag(mag);
   } else if (imu_count_ > 0) {
     ++mag_count_;
@@ -99,7 +100,7 @@ void Estimator::OnBaro(const msgs::BaroSample& baro) {
   t_latest_ = std::max(t_latest_, baro.t_sample);
   // The reference forms from the first samples, on the ground, before or after init.
   if (!baro_.AddSample(baro)) return;
-  if (!params_.use_baro || !eskf_.initialized()) return;
+  if (!params_.use_baro || !eskf_.initialized() || baro_excluded_) return;
   eskf_.UpdateBaroHeight(baro_.height_m() + params_.initial_height_m, params_.eskf.baro_sigma_m, baro.t_sample);
 }
 

@@ -25,6 +25,10 @@ class Estimator {
   // While true (the mission knows the vehicle stands on the ground), zero-velocity
   // updates every zupt_period_s keep the estimate from drifting. Off by default.
   void SetStationary(bool stationary) { stationary_ = stationary; }
+  // A sensor the integrity monitor found failing is left out of the filter until it
+  // recovers (the sensor failsafe, docs/failsafes.md).
+  void ExcludeMag(bool excluded) { mag_excluded_ = excluded; }
+  void ExcludeBaro(bool excluded) { baro_excluded_ = excluded; }
   bool stationary() const { return stationary_; }
   // Off once the nav has caught the GPS lying (spoofing): its fixes are then ignored.
   void SetGpsTrusted(bool trusted) { gps_trusted_ = trusted; }
@@ -71,6 +75,8 @@ class Estimator {
   double gps_height_offset_m_ = 0.0;
   bool stationary_ = false;
   bool gps_trusted_ = true;
+  bool mag_excluded_ = false;
+  bool baro_excluded_ = false;
   bool frame_from_gps_ = false;
   msgs::TimeNs last_zupt_ = 0;
   GpsUpdateResult last_gps_result_;

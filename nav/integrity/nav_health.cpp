@@ -10,6 +10,8 @@ namespace {
 // A refused fix's NIS can be any size; capped so one wild fix cannot hold the mean up
 // for a whole window.
 constexpr double kNisCap = 100.0;
+// Samples of the field at rest that make its reference strength.
+constexpr int kMagRestSamples = 50;
 
 std::string Seconds(msgs::TimeNs dt) {
   char text[32];
@@ -21,27 +23,41 @@ void Add(std::string* reasons, const std::string& reason) {
   if (!reasons->empty()) *reasons += "; ";
   *reasons += reason;
 }
+
+bool SilentSince(msgs::TimeNs last, msgs::TimeNs now, double bound_s) {
+  return last >= 0 && msgs::ToSeconds(now - last) > bound_s;
+}
 }  // namespace
 
 NavHealthMonitor::NavHealthMonitor(const NavHealthParams& params)
     : params_((ValidateParams("nav.health", params), params)),
-      imu_stuck_(params.stuck_samples),
       baro_stuck_(params.stuck_samples),
       mag_stuck_(params.stuck_samples),
-      nis_(static_cast<std::size_t>(params_.nis_window), 0.0) {}
+      nis_(static_cast<std::size_t>(params_.nis_window), 0.0) {
+  imu_stuck_.fill(StuckDetector<1>(params.stuck_samples));
+}
 
 void NavHealthMonitor::OnImu(const msgs::ImuSample& imu) {
-  const Eigen::Vector3d& f = imu.specific_force_B;
-  const Eigen::Vector3d& w = imu.w_WB_B;
-  imu_stuck_.Observe({f.x(), f.y(), f.z(), w.x(), w.y(), w.z()});
+  last_imu_t_ = imu.t_sample;
+  for (int k = 0; k < 3; ++k) {
+    imu_stuck_[k].Observe({imu.specific_force_B[k]});
+    imu_stuck_[3 + k].Observe({imu.w_WB_B[k]});
+  }
 }
 
 void NavHealthMonitor::OnBaro(const msgs::BaroSample& baro) {
+  last_baro_t_ = baro.t_sample;
   baro_stuck_.Observe({static_cast<double>(baro.pressure_pa)});
 }
 
 void NavHealthMonitor::OnMag(const msgs::MagSample& mag) {
+  last_mag_t_ = mag.t_sample;
   mag_stuck_.Observe({mag.field_B.x(), mag.field_B.y(), mag.field_B.z()});
+  mag_strength_ = mag.field_B.norm();
+  if (!flying_ && mag_rest_count_ < kMagRestSamples) {
+    mag_rest_sum_ += mag_strength_;
+    ++mag_rest_count_;
+  }
 }
 
 void NavHealthMonitor::OnMapFixNis(double nis) {
@@ -53,8 +69,24 @@ void NavHealthMonitor::OnMapFixNis(double nis) {
   nis_count_ = std::min(nis_count_ + 1, nis_.size());
 }
 
+void NavHealthMonitor::OnFrame(bool repeated, bool processed, int features) {
+  if (!flying_) {
+    frozen_run_ = blind_run_ = 0;
+    return;
+  }
+  frozen_run_ = repeated ? frozen_run_ + 1 : 0;
+  if (processed) blind_run_ = features < params_.blind_features ? blind_run_ + 1 : 0;
+}
+
 double NavHealthMonitor::map_fix_nis_mean() const {
   return nis_count_ == 0 ? 0.0 : nis_sum_ / static_cast<double>(nis_count_);
+}
+
+double NavHealthMonitor::Rate(double rate, std::int64_t* last, std::int64_t now, double dt_s) const {
+  const std::int64_t fresh = *last < 0 ? 0 : now - *last;
+  *last = now;
+  const double tau = params_.refusal_window_s;
+  return rate * std::exp(-dt_s / tau) + static_cast<double>(fresh) / tau;
 }
 
 bool NavHealthMonitor::Update(const NavHealthInputs& in) {
@@ -66,62 +98,87 @@ bool NavHealthMonitor::Update(const NavHealthInputs& in) {
   }
   position_fixes_ = in.position_fixes;
   velocity_fixes_ = in.velocity_fixes;
+  const double dt_s = last_update_t_ < 0 ? 0.0 : msgs::ToSeconds(in.t - last_update_t_);
+  last_update_t_ = in.t;
+  baro_refusal_rate_ = Rate(baro_refusal_rate_, &baro_refusals_, in.baro_refusals, dt_s);
+  gps_refusal_rate_ = Rate(gps_refusal_rate_, &gps_refusals_, in.gps_refusals, dt_s);
+  flying_ = in.flying;
   if (!in.flying) {
     // On the ground the clocks wait for the take-off and the stuck counts restart (a
     // vehicle at rest with a quiet sensor may repeat a reading).
     last_position_t_ = last_aid_t_ = in.t;
-    imu_stuck_.Reset();
+    for (StuckDetector<1>& d : imu_stuck_) d.Reset();
     baro_stuck_.Reset();
     mag_stuck_.Reset();
   }
 
-  unsigned failed = 0;
+  std::uint32_t failed = 0;
   if (in.horizontal_sigma_m > params_.lost_sigma_m) {
-    failed |= kSigmaLost;
+    failed |= msgs::kCheckSigmaLost;
   } else if (in.horizontal_sigma_m > params_.degraded_sigma_m) {
-    failed |= kSigmaDegraded;
+    failed |= msgs::kCheckSigmaDegraded;
   }
   if (in.flying) {
     if (msgs::ToSeconds(in.t - last_aid_t_) > params_.lost_after_s) {
-      failed |= kUnaided;
+      failed |= msgs::kCheckUnaided;
     } else if (msgs::ToSeconds(in.t - last_position_t_) > params_.degraded_after_s) {
-      failed |= kUnfixed;
+      failed |= msgs::kCheckUnfixed;
     }
   }
   if (static_cast<int>(nis_count_) >= params_.nis_window && map_fix_nis_mean() > params_.nis_mean_bound) {
-    failed |= kNisInconsistent;
+    failed |= msgs::kCheckNisInconsistent;
   }
-  if (imu_stuck_.stuck()) failed |= kImuStuck;
-  if (baro_stuck_.stuck()) failed |= kBaroStuck;
-  if (mag_stuck_.stuck()) failed |= kMagStuck;
+  for (const StuckDetector<1>& d : imu_stuck_) {
+    if (d.stuck()) failed |= msgs::kCheckImuStuck;
+  }
+  if (baro_stuck_.stuck()) failed |= msgs::kCheckBaroStuck;
+  if (mag_stuck_.stuck()) failed |= msgs::kCheckMagStuck;
+  const double silent = params_.silent_after_s;
+  if (SilentSince(last_imu_t_, in.t, silent)) failed |= msgs::kCheckImuSilent;
+  if (SilentSince(last_baro_t_, in.t, silent)) failed |= msgs::kCheckBaroSilent;
+  if (SilentSince(last_mag_t_, in.t, silent)) failed |= msgs::kCheckMagSilent;
+  if (in.gyro_bias_radps > params_.gyro_bias_bound_radps) failed |= msgs::kCheckGyroBias;
+  if (in.accel_bias_mps2 > params_.accel_bias_bound_mps2) failed |= msgs::kCheckAccelBias;
+  if (baro_refusal_rate_ > params_.refusal_rate_bound_hz) failed |= msgs::kCheckBaroInconsistent;
+  if (gps_refusal_rate_ > params_.refusal_rate_bound_hz) failed |= msgs::kCheckGpsInconsistent;
+  if (in.flying && mag_rest_count_ == kMagRestSamples) {
+    const double rest = mag_rest_sum_ / kMagRestSamples;
+    if (std::abs(mag_strength_ - rest) > params_.mag_strength_tolerance * rest) failed |= msgs::kCheckMagImplausible;
+  }
+  if (frozen_run_ >= params_.frozen_frames) failed |= msgs::kCheckCameraFrozen;
+  if (blind_run_ >= params_.blind_frames) failed |= msgs::kCheckCameraBlind;
+  if (in.motor_failing) failed |= msgs::kCheckMotor;
+  status_.checks = failed;
 
-  const msgs::NavHealthState state = (failed & (kSigmaLost | kUnaided)) ? msgs::NavHealthState::kLost
-                                     : failed != 0                      ? msgs::NavHealthState::kDegraded
-                                                                        : msgs::NavHealthState::kHealthy;
+  const msgs::NavHealthState state = (failed & (msgs::kCheckSigmaLost | msgs::kCheckUnaided))
+                                         ? msgs::NavHealthState::kLost
+                                     : failed != 0 ? msgs::NavHealthState::kDegraded
+                                                   : msgs::NavHealthState::kHealthy;
   if (state == status_.state) return false;
   status_.state = state;
   status_.reason = Reason(failed, in);
   return true;
 }
 
-std::string NavHealthMonitor::Reason(unsigned failed, const NavHealthInputs& in) const {
+std::string NavHealthMonitor::Reason(std::uint32_t failed, const NavHealthInputs& in) const {
   std::string reasons;
   char text[96];
-  if (failed & (kSigmaLost | kSigmaDegraded)) {
+  if (failed & (msgs::kCheckSigmaLost | msgs::kCheckSigmaDegraded)) {
     std::snprintf(text, sizeof text, "horizontal sigma %.1f m > %.1f m", in.horizontal_sigma_m,
-                  failed & kSigmaLost ? params_.lost_sigma_m : params_.degraded_sigma_m);
+                  failed & msgs::kCheckSigmaLost ? params_.lost_sigma_m : params_.degraded_sigma_m);
     Add(&reasons, text);
   }
-  if (failed & kUnaided) Add(&reasons, "no horizontal aiding for " + Seconds(in.t - last_aid_t_));
-  if (failed & kUnfixed) Add(&reasons, "no position fix for " + Seconds(in.t - last_position_t_));
-  if (failed & kNisInconsistent) {
+  if (failed & msgs::kCheckUnaided) Add(&reasons, "no horizontal aiding for " + Seconds(in.t - last_aid_t_));
+  if (failed & msgs::kCheckUnfixed) Add(&reasons, "no position fix for " + Seconds(in.t - last_position_t_));
+  if (failed & msgs::kCheckNisInconsistent) {
     std::snprintf(text, sizeof text, "map fixes inconsistent (mean NIS %.1f > %.1f)", map_fix_nis_mean(),
                   params_.nis_mean_bound);
     Add(&reasons, text);
   }
-  if (failed & kImuStuck) Add(&reasons, "IMU stuck");
-  if (failed & kBaroStuck) Add(&reasons, "barometer stuck");
-  if (failed & kMagStuck) Add(&reasons, "magnetometer stuck");
+  // The sensor checks by name.
+  const std::uint32_t named = failed & ~(msgs::kCheckSigmaLost | msgs::kCheckSigmaDegraded | msgs::kCheckUnaided |
+                                         msgs::kCheckUnfixed | msgs::kCheckNisInconsistent);
+  if (named != 0) Add(&reasons, msgs::NavCheckNames(named));
   return reasons;
 }
 

@@ -7,8 +7,13 @@
 //             lost_after_s in flight;
 //   degraded  it still steers, with less to go on: sigma past degraded_sigma_m, no
 //             position fix for degraded_after_s in flight, map fixes inconsistent with
-//             the filter (their mean NIS past its bound), or a sensor stuck;
+//             the filter (their mean NIS past its bound), or a sensor failing one of its
+//             checks (stuck, silent, a bias estimate past its bound, refused by the
+//             filter again and again, a field of the wrong strength, a frozen or blind
+//             camera, a motor not giving its thrust);
 //   healthy   otherwise.
+// The failing checks are msgs::NavCheck bits (status().checks).
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -29,44 +34,42 @@ struct NavHealthInputs {
   double horizontal_sigma_m = 0.0;  // the filter's 1-sigma, larger axis
   std::int64_t position_fixes = 0;  // horizontal positions fused so far: GPS, map fixes, resets
   std::int64_t velocity_fixes = 0;  // odometry velocities fused so far
+  double gyro_bias_radps = 0.0;     // the filter's bias estimates, largest axis
+  double accel_bias_mps2 = 0.0;
+  std::int64_t baro_refusals = 0;  // barometer heights refused or reset to, so far
+  std::int64_t gps_refusals = 0;   // GPS positions refused or reset to, so far
+  bool motor_failing = false;      // the motor monitor's verdict
 };
 
 class NavHealthMonitor {
  public:
   explicit NavHealthMonitor(const NavHealthParams& params);
 
-  // The sensors as the nav receives them (stuck detection).
+  // The sensors as the nav receives them (stuck, silent, strength).
   void OnImu(const msgs::ImuSample& imu);
   void OnBaro(const msgs::BaroSample& baro);
   void OnMag(const msgs::MagSample& mag);
   // Each map fix offered to the filter: its NIS (2 dof), refused ones included.
   void OnMapFixNis(double nis);
+  // Each camera frame: bit for bit the previous one; whether the front end looked at
+  // it, and the features it found.
+  void OnFrame(bool repeated, bool processed, int features);
 
-  // Judges the status; true when it changed (status().reason then says why; it is the
-  // reason as of the change).
+  // Judges the status; true when the state changed (status().reason then says why; it
+  // is the reason as of the change).
   bool Update(const NavHealthInputs& in);
   const msgs::NavHealth& status() const { return status_; }
   // The mean NIS of the window's map fixes (0 before any).
   double map_fix_nis_mean() const;
 
  private:
-  // Which checks fail this step (a bit each); the reason text is only written when the
-  // state changes, so a steady state allocates nothing.
-  enum Check : unsigned {
-    kSigmaLost = 1u << 0,
-    kSigmaDegraded = 1u << 1,
-    kUnaided = 1u << 2,
-    kUnfixed = 1u << 3,
-    kNisInconsistent = 1u << 4,
-    kImuStuck = 1u << 5,
-    kBaroStuck = 1u << 6,
-    kMagStuck = 1u << 7,
-  };
-  std::string Reason(unsigned failed, const NavHealthInputs& in) const;
+  std::string Reason(std::uint32_t failed, const NavHealthInputs& in) const;
+  // Refusals per second over the window, decayed exponentially.
+  double Rate(double rate, std::int64_t* last, std::int64_t now, double dt_s) const;
 
   NavHealthParams params_;
   msgs::NavHealth status_;
-  StuckDetector<6> imu_stuck_;
+  std::array<StuckDetector<1>, 6> imu_stuck_;  // each axis of the accelerometer, then of the gyro
   StuckDetector<1> baro_stuck_;
   StuckDetector<3> mag_stuck_;
   bool flying_ = false;
@@ -75,6 +78,14 @@ class NavHealthMonitor {
   double nis_sum_ = 0.0;
   std::int64_t position_fixes_ = -1, velocity_fixes_ = -1;
   msgs::TimeNs last_position_t_ = -1, last_aid_t_ = -1;
+  msgs::TimeNs last_imu_t_ = -1, last_baro_t_ = -1, last_mag_t_ = -1, last_update_t_ = -1;
+  std::int64_t baro_refusals_ = -1, gps_refusals_ = -1;
+  double baro_refusal_rate_ = 0.0, gps_refusal_rate_ = 0.0;
+  // The field's strength at rest: the mean of the first samples on the ground.
+  double mag_rest_sum_ = 0.0;
+  int mag_rest_count_ = 0;
+  double mag_strength_ = 0.0;  // the latest sample's
+  int frozen_run_ = 0, blind_run_ = 0;
 };
 
 }  // namespace boomerang::nav

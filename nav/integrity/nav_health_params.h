@@ -27,6 +27,27 @@ struct NavHealthParams {
   // A sensor whose samples repeat bit for bit this many times in flight is stuck (a
   // real one's noise never repeats): degraded, and named.
   int stuck_samples = 25;
+  // A sensor with no sample for this long is silent: degraded, and named (the IMU at
+  // 1 kHz, the magnetometer at 100 Hz and the barometer at 50 Hz miss 25 samples or more), s.
+  double silent_after_s = 0.5;
+  // The filter's own bias estimates past these are no MEMS part's bias but a failure
+  // the filter is absorbing (the turn-on biases are 0.0017 rad/s and 0.05 m/s^2, 1-sigma):
+  // rad/s, m/s^2.
+  double gyro_bias_bound_radps = 0.05;
+  double accel_bias_bound_mps2 = 0.5;
+  // The filter refusing (or resetting to) a sensor more than this often, as a rate over
+  // refusal_window_s: the sensor disagrees with everything else, 1/s and s.
+  double refusal_rate_bound_hz = 1.0;
+  double refusal_window_s = 10.0;
+  // The field's strength in flight more than this fraction from its strength at rest
+  // before the take-off: a magnetometer (or a magnet) gone wrong.
+  double mag_strength_tolerance = 0.25;
+  // Camera frames in flight: this many in a row bit for bit the same (frozen), or this
+  // many of those the front end looked at in a row with fewer than blind_features
+  // features (dark, overexposed, fogged, or ground without texture).
+  int frozen_frames = 3;
+  int blind_frames = 20;
+  int blind_features = 10;
 
   template <class Archive>
   void Serialize(Archive* a) {
@@ -38,6 +59,15 @@ struct NavHealthParams {
     a->Visit("nis_window", nis_window, "", Range::Between(2, 1000));
     a->Visit("nis_mean_bound", nis_mean_bound, "", Range::Positive());
     a->Visit("stuck_samples", stuck_samples, "", Range::Between(2, 100000));
+    a->Visit("silent_after_s", silent_after_s, "s", Range::Positive());
+    a->Visit("gyro_bias_bound_radps", gyro_bias_bound_radps, "rad/s", Range::Positive());
+    a->Visit("accel_bias_bound_mps2", accel_bias_bound_mps2, "m/s^2", Range::Positive());
+    a->Visit("refusal_rate_bound_hz", refusal_rate_bound_hz, "1/s", Range::Positive());
+    a->Visit("refusal_window_s", refusal_window_s, "s", Range::Positive());
+    a->Visit("mag_strength_tolerance", mag_strength_tolerance, "", Range::Above(0, 10));
+    a->Visit("frozen_frames", frozen_frames, "", Range::Between(2, 100000));
+    a->Visit("blind_frames", blind_frames, "", Range::Between(1, 100000));
+    a->Visit("blind_features", blind_features, "", Range::Between(0, 100000));
   }
 };
 

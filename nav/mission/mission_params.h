@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "nav/mission/fault_failsafe_params.h"
 #include "nav/mission/headway_guard_params.h"
 #include "nav/mission/land_detector_params.h"
 #include "nav/mission/lost_position_guard_params.h"
@@ -63,6 +64,7 @@ struct MissionParams {
   double max_mission_s = 600.0;  // the nav aborts (lands in place) past this, s
   HeadwayGuardParams headway;    // the wind-beyond-authority failsafe (`headway:`)
   LostPositionGuardParams lost;  // the lost-position failsafe (`lost:`)
+  FaultFailsafeParams faults;    // the sensor and motor failsafes (`faults:`)
 
   template <class Archive>
   void Serialize(Archive* a) {
@@ -84,6 +86,7 @@ struct MissionParams {
     a->Visit("max_mission_s", max_mission_s, "s", Range::Positive());
     a->Section("headway", headway);
     a->Section("lost", lost);
+    a->Section("faults", faults);
   }
 };
 

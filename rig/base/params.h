@@ -26,6 +26,7 @@
 //                                              the member (degrees in YAML, radians in the
 //                                              member: scale kRadPerDeg)
 //   Visit(key, bool& / std::string& / std::uint64_t&)   a flag, a text, a seed
+//   Visit(key, std::optional<double>&, unit, range)  a number that may be left unset
 //   Visit(key, Eigen::Vector2d& / Vector3d&, unit, range)  each element in range
 //   Visit(key, std::vector<double>&, unit, range)  a list of numbers, each in range
 //   Choice(key, std::string&, choices)        a text that must be one of `choices`
@@ -153,6 +154,9 @@ class ParamValidator {
   void Visit(const char* key, T& member, const char* unit, Range range, double scale = 1.0) {
     const double v = static_cast<double>(member) / scale;
     if (!range.Contains(v)) FailValue(key, v, range);
+  }
+  void Visit(const char* key, std::optional<double>& member, const char*, Range range) {
+    if (member && !range.Contains(*member)) FailValue(key, *member, range);
   }
   void Visit(const char*, bool&) {}
   void Visit(const char*, std::string&) {}

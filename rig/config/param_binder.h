@@ -3,6 +3,7 @@
 // *Params struct by walking the struct's own list, so the key names, units and ranges
 // are the ones the module checks itself and the docs print. Errors name the file, the
 // line and the dotted key (ConfigError).
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -28,6 +29,14 @@ class ParamBinder {
     double v = member / scale;
     node_.Get(k, v, range);
     if (node_.Has(k)) member = v * scale;
+  }
+  // An optional number: unset unless the mapping gives it.
+  void Visit(const char* key, std::optional<double>& member, const char* /*unit*/, Range range) {
+    const std::string k = Key(key);
+    if (!node_.Has(k)) return;
+    double v = 0.0;
+    node_.Get(k, v, range);
+    member = v;
   }
   void Visit(const char* key, bool& member) { node_.Get(Key(key), member); }
   void Visit(const char* key, std::string& member) { node_.Get(Key(key), member); }

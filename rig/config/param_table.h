@@ -5,6 +5,7 @@
 // those of the struct walked: its defaults, or a scenario's resolved values.
 #include <charconv>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -67,6 +68,9 @@ class ParamTableArchive {
   template <class T>
   void Visit(const char* key, T& member, const char* unit, Range range, double scale = 1.0) {
     Row(key, unit, range.Describe(), Number(member, scale), range);
+  }
+  void Visit(const char* key, std::optional<double>& member, const char* unit, Range range) {
+    Row(key, unit, range.Describe() + " (optional)", member ? Number(*member, 1.0) : "(unset)", range);
   }
   void Visit(const char* key, bool& member) { Row(key, "", "true or false", member ? "true" : "false"); }
   void Visit(const char* key, std::string& member) { Row(key, "", "text", member.empty() ? "\"\"" : member); }

@@ -42,6 +42,13 @@ int LineOfKey(const YAML::Node& root, const std::string& dotted) {
   return n.Mark().line >= 0 ? n.Mark().line + 1 : 0;
 }
 
+// Line of the i-th item of the top-level `faults` list, 0 if unknown.
+int FaultLine(const ConfigNode& root, std::size_t i) {
+  const YAML::Node& faults = root.yaml()["faults"];
+  if (!faults.IsSequence() || i >= faults.size()) return 0;
+  return faults[i].Mark().line >= 0 ? faults[i].Mark().line + 1 : 0;
+}
+
 // An airframe file holds the airframe's keys, and a name and description of itself.
 void BindAirframeFile(const std::string& path, physics::AirframeParams& p) {
   ConfigNode file = ConfigNode::LoadFile(path);
@@ -207,6 +214,36 @@ void DeriveNavParams(Scenario& s) {
   s.nav.gains.autopilot.yaw_rad = s.home.yaw_deg * kRadPerDeg;
 }
 
+// The faults' rules across sections; and the camera's blackout, the camera's `off` fault.
+void CheckFaults(const ConfigNode& root, Scenario& s) {
+  for (std::size_t i = 0; i < s.faults.size(); ++i) {
+    const FaultParams& f = s.faults[i];
+    const std::string key = "faults[" + std::to_string(i) + "]";
+    const int line = FaultLine(root, i);
+    if (f.component == FaultComponent::kMotor && f.motor >= msgs::kMotorCount) {
+      throw ConfigError(root.file(), line, key + ".motor",
+                        "the airframe has motors 0 to " + std::to_string(msgs::kMotorCount - 1));
+    }
+    if (f.component == FaultComponent::kLink && !s.timing.two_computers()) {
+      throw ConfigError(root.file(), line, key + ".component",
+                        "a link fault needs the two computers (timing.profile pc or jetson_tx2)");
+    }
+    if (f.component == FaultComponent::kCamera && !s.camera.enabled) {
+      throw ConfigError(root.file(), line, key + ".component", "a camera fault needs the camera (camera.enabled)");
+    }
+  }
+  const CameraBlackout& b = s.camera.blackout;
+  if (b.duration_s > 0.0) {
+    FaultParams off;
+    off.name = "camera.blackout";
+    off.component = FaultComponent::kCamera;
+    off.type = FaultType::kOff;
+    off.start_s = b.start_s;
+    off.duration_s = b.duration_s;
+    s.faults.push_back(off);
+  }
+}
+
 void CheckRates(const ConfigNode& root, const Scenario& s) {
   const std::pair<const char*, double> rates[] = {
       {"sensors.imu.rate_hz", s.sensors.imu.rate_hz},
@@ -263,7 +300,8 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
                                           "timing",
                                           "link",
                                           "flight_controller",
-                                          "success_radius_m"};
+                                          "success_radius_m",
+                                          "faults"};
   for (auto it = root.yaml().begin(); it != root.yaml().end(); ++it) {
     const std::string key = it->first.Scalar();
     if (std::find(std::begin(kSections), std::end(kSections), key) == std::end(kSections)) {
@@ -300,6 +338,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   top.Section("flight_controller", s.flight_controller);
   root.Skip("trials");  // Monte Carlo variations: read by tools/trials, not part of one flight
   root.Finish();
+  CheckFaults(root, s);
 
   DeriveNavParams(s);
   CheckRates(root, s);

@@ -18,10 +18,11 @@ class LinkedTopic {
   // payload_bytes: the message's serialised size (rig/link/wire_format.h).
   LinkedTopic(const char* name, int payload_bytes) : name_(name), payload_bytes_(payload_bytes) {}
 
-  // Sends msg at t_send; keeps it unless the link drops it.
-  LinkTransfer Publish(const Msg& msg, msgs::TimeNs t_send, SerialLink& link) {
+  // Sends msg at t_send; keeps it unless the link drops it. extra_delay: held this much
+  // longer after its arrival (a link fault's delay); a message held behind it waits too.
+  LinkTransfer Publish(const Msg& msg, msgs::TimeNs t_send, SerialLink& link, msgs::TimeNs extra_delay = 0) {
     const LinkTransfer x = link.Send(t_send, payload_bytes_);
-    if (x.drop == LinkDrop::kNone) Push(x.t_arrival, msg);
+    if (x.drop == LinkDrop::kNone) Push(x.t_arrival + extra_delay, msg);
     return x;
   }
 

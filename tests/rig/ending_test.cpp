@@ -30,3 +30,18 @@ TEST_CASE("Ending: landing 'home' far from home is a fly-away", "[rig][ending]")
   CHECK(e.kind == "fly_away");
   CHECK(e.reason.empty());
 }
+
+TEST_CASE("Ending: a fall nothing chose is a crash, not a fly-away; one after a failsafe's decision stays short",
+          "[rig][ending]") {
+  const Eigen::Vector2d home(0, 0);
+  CHECK(ClassifyEnding(Eigen::Vector2d(400, 0), home, 5.0, {}, true).kind == "crashed");
+  CHECK(ClassifyEnding(Eigen::Vector2d(400, 0), home, 5.0, {}, false).kind == "fly_away");
+  const LandingDecision motor{"motor", 80.0, Eigen::Vector2d(395, 0)};
+  const auto e = ClassifyEnding(Eigen::Vector2d(400, 0), home, 5.0, motor, true);
+  CHECK(e.kind == "short");
+  CHECK(e.reason == "motor");
+  CHECK(e.from_decision_m == Approx(5.0));
+  // Flying 'home' to the wrong place and falling there: still nothing chose it.
+  const LandingDecision home_decision{"home", 400.0, Eigen::Vector2d(60, 0)};
+  CHECK(ClassifyEnding(Eigen::Vector2d(60, 0), home, 5.0, home_decision, true).kind == "crashed");
+}

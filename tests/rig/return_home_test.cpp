@@ -188,6 +188,76 @@ TEST_CASE("return_home_autzen_dark: lost without the camera, it lands short inst
   CHECK(r.ending.from_decision_m < 400.0);
 }
 
+// The return starting 308 m beyond the orthophoto's west edge, over no-data fill: the
+// camera is blind there (degraded), the estimate dead-reckons back to the map, re-acquires
+// it on the retraced route and gets home.
+#define RETURN_HOME_EDGE(n)                                                                                       \
+  TEST_CASE("return_home_autzen_edge seed " #n ": from beyond the map's edge, back on dead reckoning",            \
+            "[mission][autzen][lost]") {                                                                          \
+    if (!HaveAutzen()) BOOMERANG_SKIP("the Autzen data pack is not on the data search path");                     \
+    const rig::TrialResult r = Fly("return_home_autzen_edge", n);                                                 \
+    const nlohmann::json& health = r.metrics.at("nav_health");                                                    \
+    WARN("edge seed " << n << ": " << r.outcome << ", ending " << r.ending.kind << " " << r.ending.reason << ", " \
+                      << r.home_error_m << " m from home, degraded " << health.at("degraded_s") << " s from "     \
+                      << health.at("first_degraded_at_s") << " s, lost " << health.at("lost_s")                   \
+                      << " s, loc_max_error_m " << r.metrics.value("loc_max_error_m", -1.0));                     \
+    INFO("outcome " << r.outcome << " (" << r.outcome_reason << "), metrics " << r.metrics.dump());               \
+    CHECK(r.outcome == "landed");                                                                                 \
+    CHECK(r.ending.kind != "fly_away");                                                                           \
+    /* Blind over the fill before the jam: the monitor says so. */                                                \
+    CHECK(health.at("first_degraded_at_s").get<double>() > 0.0);                                                  \
+    CHECK(health.at("first_degraded_at_s").get<double>() < Metric(r, "gps_lost_at_s"));                           \
+    CHECK(r.ending.kind == "home");                                                                               \
+    CHECK(r.home_error_m <= 5.0);                                                                                 \
+  }
+RETURN_HOME_EDGE(1)
+RETURN_HOME_EDGE(2)
+
+// The sensor and motor failsafes on a whole flight (docs/failsafes.md): a fault that must
+// trip each, named in the fault's record, and the landing it makes.
+TEST_CASE("A stuck barometer is caught, left out of the filter, and the drone lands in place",
+          "[mission][autzen][faults]") {
+  if (!HaveAutzen()) BOOMERANG_SKIP("the Autzen data pack is not on the data search path");
+  const rig::TrialResult r = Fly("return_home_autzen", 1, {"faults=[{component: baro, type: stuck, start_s: 60}]"});
+  INFO("outcome " << r.outcome << " (" << r.outcome_reason << "), metrics " << r.metrics.dump());
+  REQUIRE(r.faults.size() == 1);
+  CHECK(r.faults[0].detected_at_s == Approx(60.5).margin(0.1));  // 25 samples at 50 Hz
+  CHECK(r.faults[0].detected_by == "nav health: barometer stuck");
+  CHECK(r.outcome == "landed");
+  CHECK(r.ending.kind == "short");
+  CHECK(r.ending.reason == "sensor");
+  CHECK(r.ending.decided_at_s == Approx(61.5).margin(0.1));  // critical_after_s later
+  CHECK(r.ending.from_decision_m < 10.0);
+}
+
+TEST_CASE("A motor that lost 40 % of its thrust is caught and the drone lands in place", "[mission][autzen][faults]") {
+  if (!HaveAutzen()) BOOMERANG_SKIP("the Autzen data pack is not on the data search path");
+  const rig::TrialResult r =
+      Fly("return_home_autzen", 1,
+          {"faults=[{component: motor, type: thrust_loss, motor: 1, severity: 0.4, start_s: 60}]"});
+  INFO("outcome " << r.outcome << " (" << r.outcome_reason << "), metrics " << r.metrics.dump());
+  REQUIRE(r.faults.size() == 1);
+  CHECK(r.faults[0].detected_by == "nav health: motor failing");
+  CHECK(r.faults[0].detected_at_s - 60.0 < 4.0);
+  CHECK(r.outcome == "landed");
+  CHECK(r.ending.kind == "short");
+  CHECK(r.ending.reason == "motor");
+  CHECK(r.ending.from_decision_m < 20.0);
+}
+
+TEST_CASE("A frozen camera's frames are refused, the monitor names it, and nothing flies away",
+          "[mission][autzen][faults]") {
+  if (!HaveAutzen()) BOOMERANG_SKIP("the Autzen data pack is not on the data search path");
+  const rig::TrialResult r = Fly("return_home_autzen", 1, {"faults=[{component: camera, type: frozen, start_s: 120}]"});
+  INFO("outcome " << r.outcome << " (" << r.outcome_reason << "), metrics " << r.metrics.dump());
+  REQUIRE(r.faults.size() == 1);
+  CHECK(r.faults[0].detected_by == "nav health: camera frozen");
+  CHECK(r.faults[0].detected_at_s == Approx(120.3).margin(0.05));  // the third repeat at 10 Hz
+  CHECK(Metric(r, "map_fixes") > 0);                               // before the fault
+  CHECK(r.ending.kind == "short");
+  CHECK(r.ending.reason == "lost");
+}
+
 #define RETURN_HOME_GENERATED(seed)                                                      \
   TEST_CASE("return_home_generated seed " #seed " lands home", "[mission][generated]") { \
     const rig::TrialResult r = Fly("return_home_generated", seed);                       \

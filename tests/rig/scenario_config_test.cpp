@@ -1,6 +1,7 @@
 #include "rig/config/scenario_config.h"
 
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -118,4 +119,42 @@ TEST_CASE("The jammer's switch-on distance is measured from home; the trials sec
   CHECK(s.jammer.switch_on_origin_W == Eigen::Vector2d(12, -3));
   CHECK_THAT(ErrorOf(kHover, {"camera.calibration_error.principal_point_px=[1]"}),
              Catch::Contains("camera.calibration_error.principal_point_px"));
+}
+
+TEST_CASE("Faults: a list of checked mappings; the blackout is the camera's off fault", "[scenario]") {
+  const auto s = LoadScenario(kHover, {"faults=[{component: gyro, type: bias, start_s: 10, severity: 0.5, axis: z}, "
+                                       "{component: motor, type: thrust_loss, motor: 3, thrust_loss: 0.2, "
+                                       "duration_s: 4, name: weak rear}]"});
+  REQUIRE(s.faults.size() == 2);
+  CHECK(s.faults[0].component == boomerang::rig::FaultComponent::kGyro);
+  CHECK(s.faults[0].type == boomerang::rig::FaultType::kBias);
+  CHECK(s.faults[0].axis == boomerang::rig::FaultAxis::kZ);
+  CHECK(s.faults[0].start_s == 10.0);
+  CHECK(std::isinf(s.faults[0].duration_s));
+  CHECK(s.faults[1].motor == 3);
+  CHECK(*s.faults[1].thrust_loss == 0.2);
+  CHECK(s.faults[1].name == "weak rear");
+  CHECK_FALSE(s.faults[0].sigma.has_value());
+
+  const auto dark = LoadScenario(std::string(BOOMERANG_SOURCE_DIR) + "/data/scenarios/return_home_autzen_dark.yaml");
+  REQUIRE(dark.faults.size() == 1);
+  CHECK(dark.faults[0].component == boomerang::rig::FaultComponent::kCamera);
+  CHECK(dark.faults[0].type == boomerang::rig::FaultType::kOff);
+  CHECK(dark.faults[0].start_s == dark.camera.blackout.start_s);
+  CHECK(dark.faults[0].duration_s == dark.camera.blackout.duration_s);
+}
+
+TEST_CASE("Faults: each wrong fault names its item and key", "[scenario]") {
+  auto error = [](const std::string& faults) { return ErrorOf(kHover, {"faults=" + faults}); };
+  CHECK_THAT(error("[{type: off}]"), Catch::Contains("faults[0].component"));
+  CHECK_THAT(error("[{component: gyro}]"), Catch::Contains("faults[0].type"));
+  CHECK_THAT(error("[{component: gyro, type: fog}]"), Catch::Contains("this component has no such fault"));
+  CHECK_THAT(error("[{component: gyro, type: bias}, {component: baro, type: noise, bias: 3}]"),
+             Catch::Contains("'faults[1].bias': only a bias fault takes it"));
+  CHECK_THAT(error("[{component: baro, type: bias, severity: 1.5}]"), Catch::Contains("faults[0].severity"));
+  CHECK_THAT(error("[{component: motor, type: off, motor: 4}]"), Catch::Contains("faults[0].motor"));
+  CHECK_THAT(error("[{component: baro, type: off, axis: x}]"), Catch::Contains("faults[0].axis"));
+  CHECK_THAT(error("[{component: link, type: off}]"), Catch::Contains("needs the two computers"));
+  CHECK_THAT(error("[{component: camera, type: dark}]"), Catch::Contains("needs the camera"));
+  CHECK_THAT(error("[{component: gyro, type: bias, sevrity: 1}]"), Catch::Contains("faults[0].sevrity"));
 }

@@ -15,14 +15,14 @@ std::string ScenarioPath(const std::string& name) {
   return std::string(BOOMERANG_SOURCE_DIR) + "/data/scenarios/" + name + ".yaml";
 }
 
-// "section.key=value" for every row a --set can reach: not the route's items (no index
+// "section.key=value" for every row a --set can reach: not the route's or the faults' items (no index
 // syntax), nor the placeholders of the top level, nor a world given as a file name.
 std::vector<std::string> EveryKeyAsListed(const std::vector<rig::ParamTable>& tables, bool world_is_mapping) {
   std::vector<std::string> overrides;
   for (const rig::ParamTable& t : tables) {
     if (t.section == "world" && !world_is_mapping) continue;
     for (const rig::ParamRow& r : t.rows) {
-      if (r.key.find('[') != std::string::npos || r.key == "trials" || r.key == "route") continue;
+      if (r.key.find('[') != std::string::npos || r.key == "trials" || r.key == "route" || r.key == "faults") continue;
       if (t.section == "airframe" && r.key == "file" && r.value == "(none)") continue;
       overrides.push_back((t.section.empty() ? "" : t.section + ".") + r.key + "=" + r.value);
     }

@@ -24,6 +24,24 @@ std::string ScenarioRelative(const rig::Scenario& s, const std::string& file) {
   return (std::filesystem::path(s.path).parent_path() / file).lexically_normal().string();
 }
 
+// The trial's one fault, as a `faults` list of one mapping.
+std::string FaultOverride(const nlohmann::ordered_json& values) {
+  const std::string kind = values["fault"].get<std::string>();
+  const auto dot = kind.find('.');
+  const std::string component = kind.substr(0, dot);
+  std::string item = "{component: " + component + ", type: " + kind.substr(dot + 1);
+  const auto number = [&](const char* key, const char* name) {
+    if (Varies(values, name)) item += std::string(", ") + key + ": " + ExactNumber(values[name].get<double>());
+  };
+  number("start_s", "fault_start_s");
+  number("duration_s", "fault_duration_s");
+  number("severity", "fault_severity");
+  if (component == "motor") number("motor", "fault_motor");
+  const bool three_axis = component == "gyro" || component == "accel" || component == "mag" || component == "gps";
+  if (three_axis && Varies(values, "fault_axis")) item += ", axis: " + values["fault_axis"].get<std::string>();
+  return "[" + item + "}]";
+}
+
 // East, north of a compass bearing (0 = north, 90 = east).
 Eigen::Vector2d CompassUnit(double bearing_deg) {
   return {std::sin(bearing_deg * kDegToRad), std::cos(bearing_deg * kDegToRad)};
@@ -72,11 +90,14 @@ nlohmann::ordered_json TrialSampler::Draw(std::uint64_t trial_seed) const {
     Rng rng = Rng::Stream(trial_seed, "trials." + v.name);
     if (v.kind == TrialVariable::Kind::kList) {
       const std::string& item = v.items[rng.UniformInt(v.items.size())];
-      if (v.name == "world") {
+      if (IsTextVariable(v.name)) {
         values[v.name] = item;
       } else {
         values[v.name] = std::strtod(item.c_str(), nullptr);
       }
+    } else if (v.name == "fault_motor") {
+      const auto span = static_cast<std::uint64_t>(v.max - v.min) + 1;
+      values[v.name] = static_cast<double>(static_cast<std::uint64_t>(v.min) + rng.UniformInt(span));
     } else if (v.name == "world_seed") {
       const auto span = static_cast<std::uint64_t>(v.max - v.min) + 1;
       values[v.name] = static_cast<std::uint64_t>(v.min) + rng.UniformInt(span);
@@ -154,6 +175,7 @@ std::vector<std::string> TrialSampler::Overrides(const nlohmann::ordered_json& v
   number("link.baud", "link_baud");
   number("link.loss_rate", "link_loss_rate");
   number("timing.compute.camera_latency_s", "camera_latency_s");
+  if (Varies(values, "fault")) set("faults", FaultOverride(values));
   if (Varies(values, "world") || Varies(values, "world_seed")) {
     const std::string file = Varies(values, "world") ? values["world"].get<std::string>() : std::string();
     // The seed only means something to a generated world; an orthophoto keeps its file.

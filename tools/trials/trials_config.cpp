@@ -3,19 +3,27 @@
 #include <algorithm>
 #include <cmath>
 
+#include "rig/base/msgs/control.h"
 #include "rig/config/config_node.h"
 #include "rig/config/scenario_keys.h"
+#include "rig/faults/fault_params.h"
 
 namespace boomerang::tools::trials {
 
 const std::vector<std::string>& TrialVariableNames() {
-  static const std::vector<std::string> names = {
-      "wind_speed_mps",     "wind_direction_deg", "gust_w20_mps",       "jammer_distance_m", "jammer_bearing_deg",
-      "cruise_altitude_m",  "route_rotation_deg", "sensor_noise_scale", "sensor_bias_scale", "camera_focal_error",
-      "camera_cx_error_px", "camera_cy_error_px", "brightness",         "contrast",          "world",
-      "world_seed",         "compute_scale",      "link_baud",          "link_loss_rate",    "camera_latency_s"};
+  static const std::vector<std::string> names = {"wind_speed_mps",     "wind_direction_deg", "gust_w20_mps",
+                                                 "jammer_distance_m",  "jammer_bearing_deg", "cruise_altitude_m",
+                                                 "route_rotation_deg", "sensor_noise_scale", "sensor_bias_scale",
+                                                 "camera_focal_error", "camera_cx_error_px", "camera_cy_error_px",
+                                                 "brightness",         "contrast",           "world",
+                                                 "world_seed",         "compute_scale",      "link_baud",
+                                                 "link_loss_rate",     "camera_latency_s",   "fault",
+                                                 "fault_motor",        "fault_axis",         "fault_start_s",
+                                                 "fault_duration_s",   "fault_severity"};
   return names;
 }
+
+bool IsTextVariable(const std::string& name) { return name == "world" || name == "fault" || name == "fault_axis"; }
 
 namespace {
 
@@ -52,7 +60,21 @@ Range RangeOf(const std::string& name) {
     return Range::Between(r.min - 1.0, r.max - 1.0);
   }
   if (name == "world_seed") return Range::Between(0, 9.0e15);  // whole numbers a double holds exactly
+  if (name == "fault_motor") return Range::Between(0, msgs::kMotorCount - 1);
+  if (name == "fault_start_s") return Range::Between(0, 1e9);
+  if (name == "fault_duration_s") return Range::Positive();
+  if (name == "fault_severity") return Range::Between(0, 1);
   return {};
+}
+
+// A `fault` item: component.type, a pair the fault table has.
+void CheckFaultKind(rig::ConfigNode& n, const std::string& item) {
+  const auto dot = item.find('.');
+  const auto component = ValueOf(rig::kFaultComponentNames, item.substr(0, dot));
+  const auto type = dot == std::string::npos ? std::nullopt : ValueOf(rig::kFaultTypeNames, item.substr(dot + 1));
+  if (!component || !type || !rig::FaultTypeApplies(*component, *type)) {
+    n.Fail("list", "'" + item + "' is not a fault: component.type as in docs/faults.md (gyro.bias, motor.thrust_loss)");
+  }
 }
 
 TrialVariable BindVariable(rig::ConfigNode& vary, const std::string& name) {
@@ -62,13 +84,13 @@ TrialVariable BindVariable(rig::ConfigNode& vary, const std::string& name) {
   const bool range = n.Has("range"), list = n.Has("list");
   if (range == list) n.Fail("", "give either range: [min, max] or list: [...]");
   if (range) {
-    if (name == "world") n.Fail("range", "world takes a list of world files");
+    if (IsTextVariable(name)) n.Fail("range", name + " takes a list");
     std::vector<double> r;
     n.Get("range", r, RangeOf(name));
     if (r.size() != 2) n.Fail("range", "expected [min, max]");
     if (!(r[0] <= r[1])) n.Fail("range", "min must not exceed max");
-    if (name == "world_seed" && (r[0] != std::floor(r[0]) || r[1] != std::floor(r[1]))) {
-      n.Fail("range", "world seeds are whole numbers");
+    if ((name == "world_seed" || name == "fault_motor") && (r[0] != std::floor(r[0]) || r[1] != std::floor(r[1]))) {
+      n.Fail("range", name + " takes whole numbers");
     }
     v.kind = TrialVariable::Kind::kRange;
     v.min = r[0];
@@ -81,10 +103,16 @@ TrialVariable BindVariable(rig::ConfigNode& vary, const std::string& name) {
       if (!item.IsScalar()) n.Fail("list", "list items must be scalars");
       v.items.push_back(item.Scalar());
     }
-    if (name != "world") {  // numeric lists: check each value like a range end
+    if (!IsTextVariable(name)) {  // numeric lists: check each value like a range end
       std::vector<double> values;
       n.Get("list", values, RangeOf(name));
     } else {
+      for (const std::string& item : v.items) {
+        if (name == "fault") CheckFaultKind(n, item);
+        if (name == "fault_axis" && !ValueOf(rig::kFaultAxisNames, item)) {
+          n.Fail("list", "'" + item + "' is not an axis: all, x, y or z");
+        }
+      }
       n.Skip("list");
     }
   }
@@ -117,7 +145,8 @@ TrialsParams LoadTrialsParams(const std::string& scenario_path, const std::vecto
   if (!p.report_parameter.empty()) {
     const bool varied =
         std::any_of(p.vary.begin(), p.vary.end(), [&](const TrialVariable& v) { return v.name == p.report_parameter; });
-    if (!varied || p.report_parameter == "world") t.Fail("report_parameter", "must name a varied numeric variable");
+    if (!varied || IsTextVariable(p.report_parameter))
+      t.Fail("report_parameter", "must name a varied numeric variable");
   }
   t.Finish();
   return p;

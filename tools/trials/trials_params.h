@@ -41,7 +41,12 @@ struct TrialsParams {
 //   camera_cy_error_px, brightness (exposure gain), contrast, world (world files), world_seed
 //   (integer; generated worlds); with two computers (timing.profile pc or jetson_tx2):
 //   compute_scale, link_baud (a list: a UART takes whole, achievable rates), link_loss_rate,
-//   camera_latency_s.
+//   camera_latency_s; one injected fault (docs/faults.md; it replaces the scenario's
+//   `faults`): fault (a list of component.type, e.g. gyro.bias), fault_motor (a motor
+//   fault's motor: whole numbers), fault_axis (a list of all, x, y, z: a three-axis
+//   sensor's), fault_start_s, fault_duration_s (unvaried: the fault lasts), fault_severity.
 const std::vector<std::string>& TrialVariableNames();
+// The variables whose values are texts (world files, fault kinds, axes), not numbers.
+bool IsTextVariable(const std::string& name);
 
 }  // namespace boomerang::tools::trials

@@ -95,7 +95,7 @@ void WriteReport(const std::string& dir, const nlohmann::ordered_json& manifest,
   in.success_radius_m = base.success_radius_m;
   in.parameter_name = params.report_parameter;
   for (const TrialVariable& v : params.vary) {
-    if (in.parameter_name.empty() && v.name != "world") in.parameter_name = v.name;
+    if (in.parameter_name.empty() && !IsTextVariable(v.name)) in.parameter_name = v.name;
   }
   bool one_world = base.world.type == render::WorldParams::Type::kOrthophoto;
   for (const TrialVariable& v : params.vary) one_world = one_world && v.name != "world" && v.name != "world_seed";

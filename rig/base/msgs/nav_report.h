@@ -28,9 +28,38 @@ enum class NavFrameOrigin : std::uint8_t {
 enum class NavHealthState : std::uint8_t { kHealthy = 0, kDegraded = 1, kLost = 2 };
 const char* ToString(NavHealthState s);  // healthy, degraded, lost
 
+// The integrity monitor's checks, a bit each; NavHealth::checks holds those failing.
+enum NavCheck : std::uint32_t {
+  kCheckSigmaLost = 1u << 0,        // horizontal sigma past the lost bound
+  kCheckSigmaDegraded = 1u << 1,    // ... past the degraded bound
+  kCheckUnaided = 1u << 2,          // no horizontal aiding of any kind for too long
+  kCheckUnfixed = 1u << 3,          // no position fix for too long
+  kCheckNisInconsistent = 1u << 4,  // map fixes' mean NIS past its bound
+  kCheckImuStuck = 1u << 5,         // the IMU repeats itself bit for bit
+  kCheckBaroStuck = 1u << 6,
+  kCheckMagStuck = 1u << 7,
+  kCheckImuSilent = 1u << 8,  // no IMU sample for too long
+  kCheckBaroSilent = 1u << 9,
+  kCheckMagSilent = 1u << 10,
+  kCheckGyroBias = 1u << 11,          // the filter's gyro bias estimate implausibly large
+  kCheckAccelBias = 1u << 12,         // ... its accelerometer bias estimate
+  kCheckBaroInconsistent = 1u << 13,  // the filter keeps refusing the barometer
+  kCheckGpsInconsistent = 1u << 14,   // ... the GPS
+  kCheckMagImplausible = 1u << 15,    // the field's strength far from the one at take-off
+  kCheckCameraFrozen = 1u << 16,      // frames repeat bit for bit
+  kCheckCameraBlind = 1u << 17,       // frames without features, one after another
+  kCheckMotor = 1u << 18,             // a motor not giving the thrust asked of it
+  kCheckCount = 19,
+};
+// "IMU stuck", "barometer silent", ...: the name of one check bit.
+const char* NavCheckName(std::uint32_t bit);
+// The names of the set bits, "; " between them (allocates: not for the hot path).
+std::string NavCheckNames(std::uint32_t bits);
+
 struct NavHealth {
   NavHealthState state = NavHealthState::kHealthy;
-  std::string reason;  // why not healthy ("" when healthy), e.g. "no position fix for 12.0 s"
+  std::string reason;        // why not healthy ("" when healthy), e.g. "no position fix for 12.0 s"
+  std::uint32_t checks = 0;  // the NavCheck bits failing now
 };
 
 // /drone/nav/telemetry: the nav's state at the step it is read.
@@ -65,6 +94,7 @@ struct VisionFrameReport {
   int keypoints = 0;              // detected and described
   std::int64_t comparisons = 0;   // descriptor distances computed against the map
   bool odometry_tracked = false;  // matched against the odometry keyframe
+  bool repeated = false;          // bit for bit the previous frame (of a textured image): frozen
 };
 
 // Counters of what the error-state filter did with its inputs.

@@ -16,6 +16,62 @@ const char* ToString(NavHealthState s) {
   return "?";
 }
 
+const char* NavCheckName(std::uint32_t bit) {
+  switch (bit) {
+    case kCheckSigmaLost:
+      return "horizontal sigma past the lost bound";
+    case kCheckSigmaDegraded:
+      return "horizontal sigma past the degraded bound";
+    case kCheckUnaided:
+      return "no horizontal aiding";
+    case kCheckUnfixed:
+      return "no position fix";
+    case kCheckNisInconsistent:
+      return "map fixes inconsistent";
+    case kCheckImuStuck:
+      return "IMU stuck";
+    case kCheckBaroStuck:
+      return "barometer stuck";
+    case kCheckMagStuck:
+      return "magnetometer stuck";
+    case kCheckImuSilent:
+      return "IMU silent";
+    case kCheckBaroSilent:
+      return "barometer silent";
+    case kCheckMagSilent:
+      return "magnetometer silent";
+    case kCheckGyroBias:
+      return "gyro bias implausible";
+    case kCheckAccelBias:
+      return "accelerometer bias implausible";
+    case kCheckBaroInconsistent:
+      return "barometer inconsistent";
+    case kCheckGpsInconsistent:
+      return "GPS inconsistent";
+    case kCheckMagImplausible:
+      return "magnetometer implausible";
+    case kCheckCameraFrozen:
+      return "camera frozen";
+    case kCheckCameraBlind:
+      return "camera blind";
+    case kCheckMotor:
+      return "motor failing";
+    default:
+      return "?";
+  }
+}
+
+std::string NavCheckNames(std::uint32_t bits) {
+  std::string names;
+  for (int i = 0; i < kCheckCount; ++i) {
+    const std::uint32_t bit = 1u << i;
+    if (!(bits & bit)) continue;
+    if (!names.empty()) names += "; ";
+    names += NavCheckName(bit);
+  }
+  return names;
+}
+
 const char* ToString(LandingReason r) {
   switch (r) {
     case LandingReason::kNone:
@@ -34,6 +90,10 @@ const char* ToString(LandingReason r) {
       return "wind";
     case LandingReason::kLost:
       return "lost";
+    case LandingReason::kSensor:
+      return "sensor";
+    case LandingReason::kMotor:
+      return "motor";
   }
   return "?";
 }

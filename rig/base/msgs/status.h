@@ -32,10 +32,12 @@ enum class LandingReason : std::uint8_t {
   kTimeLimit = 5,  // max_mission_s reached
   kWind = 6,       // the headway guard: no progress toward the target against the wind
   kLost = 7,       // the lost-position failsafe: no fix came back to support the estimate
+  kSensor = 8,     // the sensor failsafe: a sensor the flight cannot do without failed
+  kMotor = 9,      // the motor failsafe: a motor lost thrust
 };
 
 const char* ToString(NavState s);
-// home, route_end, no_route, jam_hold, time_limit, wind, lost; "" for kNone.
+// home, route_end, no_route, jam_hold, time_limit, wind, lost, sensor, motor; "" for kNone.
 const char* ToString(LandingReason r);
 const char* ToString(VehicleState s);
 

@@ -127,7 +127,8 @@ TEST_CASE("Nav health: a stuck sensor is named", "[integrity]") {
   for (int i = 0; i < 100; ++i) {
     in.t = static_cast<msgs::TimeNs>(i) * 1'000'000;
     in.position_fixes = i;
-    imu.specific_force_B = Eigen::Vector3d(0.01 * i, 0.0, 9.81);  // alive
+    imu.specific_force_B = Eigen::Vector3d(0.01 * i, -0.01 * i, 9.81 + 0.001 * i);  // alive, every axis
+    imu.w_WB_B = Eigen::Vector3d(1e-4 * i, -1e-4 * i, 2e-4 * i);
     m.OnImu(imu);
     baro.pressure_pa = 99000 + (i % 3);  // alive: quantised, but it moves
     m.OnBaro(baro);
@@ -137,10 +138,191 @@ TEST_CASE("Nav health: a stuck sensor is named", "[integrity]") {
   for (int i = 0; i < 30; ++i) {
     baro.pressure_pa = 99001;  // frozen
     m.OnBaro(baro);
-    imu.specific_force_B.x() += 0.01;
+    imu.specific_force_B += Eigen::Vector3d(0.01, -0.01, 0.001);
+    imu.w_WB_B += Eigen::Vector3d(1e-4, -1e-4, 2e-4);
     m.OnImu(imu);
   }
   m.Update(in);
   CHECK(m.status().state == NavHealthState::kDegraded);
   CHECK(m.status().reason == "barometer stuck");
+}
+
+namespace {
+// One step of a flight with every sensor alive at its rate, 10 ms a step; `sensor`
+// may change what each step's samples are before they go in.
+struct LiveSensors {
+  msgs::ImuSample imu;
+  msgs::BaroSample baro;
+  msgs::MagSample mag;
+  int i = 0;
+  void Step(nav::NavHealthMonitor& m, msgs::TimeNs t, bool imu_on = true, bool baro_on = true, bool mag_on = true) {
+    ++i;
+    imu.t_sample = baro.t_sample = mag.t_sample = t;
+    imu.specific_force_B = Eigen::Vector3d(0.01 * (i % 7), -0.01 * (i % 5), 9.81 + 0.001 * (i % 11));
+    imu.w_WB_B = Eigen::Vector3d(1e-4 * (i % 13), -1e-4 * (i % 3), 2e-4 * (i % 17));
+    baro.pressure_pa = 99000 + static_cast<std::uint32_t>(i % 5);
+    mag.field_B = Eigen::Vector3d(2e-5 + 1e-8 * (i % 7), 1e-6, -4.5e-5);
+    if (imu_on) m.OnImu(imu);
+    if (baro_on) m.OnBaro(baro);
+    if (mag_on) m.OnMag(mag);
+  }
+};
+
+nav::NavHealthInputs Aided(msgs::TimeNs t, bool flying = true) {
+  nav::NavHealthInputs in;
+  in.t = t;
+  in.flying = flying;
+  in.horizontal_sigma_m = 1.0;
+  in.position_fixes = t / 100'000'000;  // a fix every 0.1 s
+  return in;
+}
+}  // namespace
+
+TEST_CASE("Nav health: one gyro axis stuck, the others alive, is named", "[integrity]") {
+  nav::NavHealthMonitor m({});
+  LiveSensors live;
+  msgs::TimeNs t = 0;
+  for (int k = 0; k < 200; ++k, t += kStepNs) {
+    live.Step(m, t);
+    m.Update(Aided(t));
+  }
+  REQUIRE(m.status().state == NavHealthState::kHealthy);
+  for (int k = 0; k < 30; ++k, t += kStepNs) {
+    live.Step(m, t, false);
+    msgs::ImuSample frozen_y = live.imu;
+    frozen_y.w_WB_B.y() = 0.003;
+    m.OnImu(frozen_y);
+    m.Update(Aided(t));
+  }
+  CHECK(m.status().state == NavHealthState::kDegraded);
+  CHECK(m.status().checks == msgs::kCheckImuStuck);
+  CHECK(m.status().reason == "IMU stuck");
+}
+
+TEST_CASE("Nav health: a silent sensor is named, a live one is not", "[integrity]") {
+  nav::NavHealthParams p;  // silent after 0.5 s
+  nav::NavHealthMonitor m(p);
+  LiveSensors live;
+  msgs::TimeNs t = 0;
+  for (int k = 0; k < 200; ++k, t += kStepNs) {
+    live.Step(m, t);
+    m.Update(Aided(t));
+  }
+  REQUIRE(m.status().checks == 0u);
+  // The barometer stops: 0.4 s is within its bound, 0.6 s is not.
+  for (int k = 0; k < 40; ++k, t += kStepNs) {
+    live.Step(m, t, true, false);
+    m.Update(Aided(t));
+  }
+  CHECK(m.status().checks == 0u);
+  for (int k = 0; k < 20; ++k, t += kStepNs) {
+    live.Step(m, t, true, false);
+    m.Update(Aided(t));
+  }
+  CHECK(m.status().checks == msgs::kCheckBaroSilent);
+  CHECK(m.status().reason == "barometer silent");
+  // Back: cleared.
+  live.Step(m, t);
+  m.Update(Aided(t));
+  CHECK(m.status().checks == 0u);
+  CHECK(m.status().state == NavHealthState::kHealthy);
+}
+
+TEST_CASE("Nav health: bias estimates past their bounds", "[integrity]") {
+  nav::NavHealthParams p;
+  nav::NavHealthMonitor m(p);
+  nav::NavHealthInputs in = Aided(0);
+  in.gyro_bias_radps = 0.9 * p.gyro_bias_bound_radps;
+  in.accel_bias_mps2 = 0.9 * p.accel_bias_bound_mps2;
+  m.Update(in);
+  CHECK(m.status().checks == 0u);
+  in.gyro_bias_radps = 1.1 * p.gyro_bias_bound_radps;
+  m.Update(in);
+  CHECK(m.status().checks == msgs::kCheckGyroBias);
+  in.gyro_bias_radps = 0.0;
+  in.accel_bias_mps2 = 1.1 * p.accel_bias_bound_mps2;
+  m.Update(in);
+  CHECK(m.status().checks == msgs::kCheckAccelBias);
+}
+
+TEST_CASE("Nav health: a sensor the filter keeps refusing; a rare refusal is not one", "[integrity]") {
+  nav::NavHealthParams p;  // more than 1 refusal a second over a 10 s window
+  nav::NavHealthMonitor rare(p), often(p);
+  bool rare_tripped = false;
+  double often_tripped_s = -1.0;
+  for (int k = 0; k <= 6000; ++k) {  // 60 s at 100 Hz
+    const msgs::TimeNs t = static_cast<msgs::TimeNs>(k) * kStepNs;
+    nav::NavHealthInputs a = Aided(t), b = Aided(t);
+    a.baro_refusals = k / 500;  // one every 5 s
+    a.gps_refusals = k / 300;   // one every 3 s
+    rare.Update(a);
+    rare_tripped = rare_tripped || rare.status().checks != 0u;
+    b.baro_refusals = k >= 1000 ? (k - 1000) / 20 : 0;  // from 10 s: 5 a second
+    often.Update(b);
+    if (often_tripped_s < 0 && (often.status().checks & msgs::kCheckBaroInconsistent)) often_tripped_s = 0.01 * k;
+  }
+  CHECK_FALSE(rare_tripped);
+  // 5/s into a 10 s window: the rate passes 1/s after 10 ln(5/4) = 2.2 s.
+  CHECK(often_tripped_s == Approx(12.2).margin(0.2));
+}
+
+TEST_CASE("Nav health: the field's strength against its strength at rest", "[integrity]") {
+  nav::NavHealthParams p;  // 25 % either way
+  nav::NavHealthMonitor m(p);
+  msgs::MagSample mag;
+  mag.field_B = Eigen::Vector3d(2e-5, 0.0, -4.5e-5);  // |B| = 49.2 uT
+  msgs::TimeNs t = 0;
+  for (int k = 0; k < 60; ++k, t += kStepNs) {  // on the ground: the reference forms
+    mag.t_sample = t;
+    mag.field_B.y() = 1e-9 * k;
+    m.OnMag(mag);
+    m.Update(Aided(t, false));
+  }
+  auto fly_with = [&](double scale) {
+    mag.t_sample = t;
+    mag.field_B = scale * Eigen::Vector3d(2e-5, 1e-9 * (t % 7), -4.5e-5);
+    m.OnMag(mag);
+    m.Update(Aided(t));
+    t += kStepNs;
+    return m.status().checks;
+  };
+  CHECK(fly_with(1.2) == 0u);
+  CHECK(fly_with(0.8) == 0u);
+  CHECK(fly_with(1.3) == msgs::kCheckMagImplausible);
+  CHECK(fly_with(0.7) == msgs::kCheckMagImplausible);
+}
+
+TEST_CASE("Nav health: a frozen camera and a blind one", "[integrity]") {
+  nav::NavHealthParams p;  // 3 repeats in a row; 20 looked-at frames under 10 features
+  nav::NavHealthMonitor m(p);
+  msgs::TimeNs t = 0;
+  auto frame = [&](bool repeated, bool processed, int features) {
+    m.OnFrame(repeated, processed, features);
+    m.Update(Aided(t));
+    t += kStepNs;
+    return m.status().checks;
+  };
+  frame(false, true, 300);
+  CHECK(frame(true, false, 0) == 0u);
+  CHECK(frame(true, false, 0) == 0u);
+  CHECK(frame(true, false, 0) == msgs::kCheckCameraFrozen);
+  CHECK(frame(false, true, 300) == 0u);
+  for (int k = 0; k < 19; ++k) REQUIRE(frame(false, true, 5) == 0u);
+  CHECK(frame(false, false, 0) == 0u);  // a frame the front end skipped says nothing
+  CHECK(frame(false, true, 5) == msgs::kCheckCameraBlind);
+  CHECK(frame(false, true, 50) == 0u);
+  // On the ground none of it counts.
+  m.Update(Aided(t, false));
+  for (int k = 0; k < 5; ++k) m.OnFrame(true, false, 0);
+  m.Update(Aided(t, false));
+  CHECK((m.status().checks & msgs::kCheckCameraFrozen) == 0u);
+}
+
+TEST_CASE("Nav health: the motor monitor's verdict degrades it", "[integrity]") {
+  nav::NavHealthMonitor m({});
+  nav::NavHealthInputs in = Aided(0);
+  in.motor_failing = true;
+  m.Update(in);
+  CHECK(m.status().state == NavHealthState::kDegraded);
+  CHECK(m.status().reason == "motor failing");
 }

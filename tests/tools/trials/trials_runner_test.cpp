@@ -263,3 +263,42 @@ TEST_CASE("The two-computer timing varies from trial to trial: compute scale, ba
   }
   CHECK(bauds.size() > 1);
 }
+
+TEST_CASE("The fault campaign draws one fault a trial, every kind of its list, as the scenario's faults") {
+  const std::string kFaults = std::string(BOOMERANG_SOURCE_DIR) + "/data/scenarios/trials_faults_autzen.yaml";
+  const auto sampler = SamplerFor(kFaults);
+  std::set<std::string> kinds;
+  for (int i = 0; i < 400; ++i) {
+    const auto t = sampler.Sample(1, i);
+    const std::string kind = t.values["fault"].get<std::string>();
+    kinds.insert(kind);
+    if (i >= 40) continue;  // loading each costs a camera model: a few are enough
+    const auto s = boomerang::rig::LoadScenario(kFaults, t.overrides);
+    REQUIRE(s.faults.size() == 1);
+    const auto& f = s.faults[0];
+    CHECK(kind == std::string(boomerang::NameOf(boomerang::rig::kFaultComponentNames, f.component)) + "." +
+                      boomerang::NameOf(boomerang::rig::kFaultTypeNames, f.type));
+    CHECK(f.start_s == t.values["fault_start_s"].get<double>());
+    CHECK(f.severity == t.values["fault_severity"].get<double>());
+    CHECK(std::isinf(f.duration_s));  // unvaried: the fault lasts
+    if (f.component == boomerang::rig::FaultComponent::kMotor) {
+      CHECK(f.motor == t.values["fault_motor"].get<double>());
+    }
+  }
+  CHECK(kinds.size() == 52);  // every kind of the list drawn in 400 trials
+}
+
+TEST_CASE("A fault kind the table does not have is refused, naming the item") {
+  const std::string kFaults = std::string(BOOMERANG_SOURCE_DIR) + "/data/scenarios/trials_faults_autzen.yaml";
+  try {
+    boomerang::tools::trials::LoadTrialsParams(kFaults, {"trials.vary.fault={list: [gyro.bias, gyro.fog]}"});
+    FAIL("expected a ConfigError");
+  } catch (const ConfigError& e) {
+    CHECK_THAT(e.what(), Catch::Contains("trials.vary.fault.list"));
+    CHECK_THAT(e.what(), Catch::Contains("'gyro.fog' is not a fault"));
+  }
+  CHECK_THROWS_AS(boomerang::tools::trials::LoadTrialsParams(kFaults, {"trials.vary.fault={range: [0, 1]}"}),
+                  ConfigError);
+  CHECK_THROWS_AS(boomerang::tools::trials::LoadTrialsParams(kFaults, {"trials.vary.fault_axis={list: [w]}"}),
+                  ConfigError);
+}

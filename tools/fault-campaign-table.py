@@ -1,0 +1,94 @@
+#!/usr/bin/python3
+"""The per-fault table of a fault campaign (docs/faults.md): one row per fault kind.
+
+    /usr/bin/python3 tools/fault-campaign-table.py out/faults [more runs...]
+
+Reads each run's results.jsonl (`boomerang trials` with a `fault` variable) and prints a
+Markdown table: trials, detected (and how: the nav's health, a failsafe), the median and
+maximum detection delay, success within the scenario's radius (summary.json's), the home
+error's median, and the outcomes and endings. "harmless" counts the undetected faults
+whose trial still got home. Uses only the standard library.
+"""
+import json
+import statistics
+import sys
+from collections import Counter, defaultdict
+from pathlib import Path
+
+
+def load(run):
+    lines = []
+    for text in (Path(run) / "results.jsonl").read_text().splitlines():
+        if text.strip():
+            lines.append(json.loads(text))
+    return lines
+
+
+def median(values):
+    return statistics.median(values) if values else None
+
+
+def fmt(v, digits=1):
+    return "–" if v is None else f"{v:.{digits}f}"
+
+
+def main(runs):
+    rows = defaultdict(list)
+    for run in runs:
+        for line in load(run):
+            kind = line.get("params", {}).get("fault")
+            if kind is None:
+                continue
+            rows[kind].append(line)
+    total = Counter()
+    print("| fault | trials | detected | harmless | detection delay median / max, s | home ≤ 5 m | "
+          "home error median, m | outcomes | endings |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for kind in sorted(rows):
+        lines = rows[kind]
+        n = len(lines)
+        detected, delays, harmless, started = 0, [], 0, 0
+        outcomes, endings = Counter(), Counter()
+        errors = []
+        success = 0
+        for l in lines:
+            faults = l.get("faults", [])
+            f = faults[0] if faults else {}
+            outcomes[l.get("outcome", "?")] += 1
+            endings[l.get("ending", "?")] += 1
+            errors.append(l.get("home_error_m", float("nan")))
+            success += 1 if l.get("success") else 0
+            if not f.get("started", False):
+                continue
+            started += 1
+            if f.get("detected"):
+                detected += 1
+                delays.append(f["detection_delay_s"])
+            elif l.get("success"):
+                harmless += 1
+        total["trials"] += n
+        total["started"] += started
+        total["detected"] += detected
+        total["harmless"] += harmless
+        total["success"] += success
+        for k, v in endings.items():
+            total["ending." + k] += v
+        for k, v in outcomes.items():
+            total["outcome." + k] += v
+        not_started = n - started
+        trials = f"{n}" + (f" ({not_started} ended before it)" if not_started else "")
+        print(f"| {kind} | {trials} | {detected}/{started} | {harmless} | {fmt(median(delays))} / "
+              f"{fmt(max(delays) if delays else None)} | {success}/{n} | {fmt(median(errors), 2)} | "
+              f"{', '.join(f'{k} {v}' for k, v in sorted(outcomes.items()))} | "
+              f"{', '.join(f'{k} {v}' for k, v in sorted(endings.items()))} |")
+    print()
+    print(f"All: {total['trials']} trials, {total['started']} faults started, {total['detected']} detected, "
+          f"{total['harmless']} undetected but home (harmless), {total['success']} home within the radius; endings: "
+          + ", ".join(f"{k[7:]} {v}" for k, v in sorted(total.items()) if k.startswith("ending."))
+          + "; outcomes: " + ", ".join(f"{k[8:]} {v}" for k, v in sorted(total.items()) if k.startswith("outcome.")))
+
+
+if __name__ == "__main__":
+    if len(sys.argv) < 2:
+        sys.exit(__doc__)
+    main(sys.argv[1:])
