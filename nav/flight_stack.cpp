@@ -181,6 +181,7 @@ void FlightStack::JudgeHealth(msgs::TimeNs t) {
         t, std::string("nav health: ") + msgs::ToString(h.state) + (h.reason.empty() ? "" : " (" + h.reason + ")"));
   }
   GuardFaults(t);
+  GuardHomeLanding(t);
   // The lost-position failsafe acts on the monitor's judgement.
   const LostPositionGuardParams& lp = params_.mission.lost;
   switch (lost_.Update(health_.status().state, mission_.state(), t)) {
@@ -200,6 +201,34 @@ void FlightStack::JudgeHealth(msgs::TimeNs t) {
                          msgs::LandingReason::kLost);
       break;
   }
+}
+
+void FlightStack::GuardHomeLanding(msgs::TimeNs t) {
+  const LostPositionGuardParams& lp = params_.mission.lost;
+  const std::uint32_t unsupported =
+      msgs::kCheckUnfixed | msgs::kCheckUnaided | msgs::kCheckSigmaDegraded | msgs::kCheckSigmaLost;
+  const bool supported = !(health_.status().checks & unsupported);
+  // Already going down to home when the fixes stop: it lands where it is, and says so.
+  if (lp.enabled && !supported && mission_.state() == msgs::NavState::kDescend &&
+      mission_.landing_reason() == msgs::LandingReason::kHome) {
+    mission_.LoseHomeLanding(t, "lost: no fix on the way down to home; landing where it is");
+  }
+  if (!lp.enabled || !mission_.over_home() || supported) {
+    home_wait_since_ = -1;
+    return;
+  }
+  if (home_wait_since_ < 0) {
+    home_wait_since_ = t;
+    mission_.Note(t, "lost: over home with no fix to confirm it; waiting up to " + Range::Text(lp.reacquire_s) +
+                         " s for one");
+  }
+  if (msgs::ToSeconds(t - home_wait_since_) < lp.reacquire_s) {
+    mission_.RestartHomeHold(t);
+    return;
+  }
+  mission_.LandShort(estimate_, t,
+                     "lost: no fix over home in " + Range::Text(lp.reacquire_s) + " s; landing where it is",
+                     msgs::LandingReason::kLost);
 }
 
 void FlightStack::GuardFaults(msgs::TimeNs t) {

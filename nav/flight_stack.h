@@ -92,6 +92,9 @@ class FlightStack {
   // magnetometer or barometer, land in place without the IMU or the barometer, or with a
   // motor failing.
   void GuardFaults(msgs::TimeNs t);
+  // Over home with no fix to confirm it: wait (mission.lost.reacquire_s) for one before
+  // the descent; failing that, the landing is one in place on an unsupported estimate.
+  void GuardHomeLanding(msgs::TimeNs t);
   std::int64_t fixes_gated_seen_ = 0;
 
   FlightStackParams params_;
@@ -121,6 +124,7 @@ class FlightStack {
   msgs::TimeNs critical_failing_since_ = -1;  // a critical sensor's check failing since
   bool mag_excluded_ = false, baro_excluded_ = false;
   bool fault_landing_ = false;  // the sensor or motor failsafe has decided
+  msgs::TimeNs home_wait_since_ = -1;  // over home, waiting for a fix since
   msgs::TimeNs last_autopilot_t_ = -1;
 };
 

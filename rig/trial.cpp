@@ -146,8 +146,11 @@ struct Trial::Impl {
     fs.destination = Eigen::Vector3d(destination.x() - nav_home.x(), destination.y() - nav_home.y(), destination.z());
     fs.p_est_nav = Eigen::Vector3d(est.p_WB.x() - nav_home.x(), est.p_WB.y() - nav_home.y(), est.p_WB.z());
     fs.mode = nav.mode;
+    // The nav's decision to land somewhere, and a later one that replaces it (a descent
+    // to home that lost its fix becomes a landing in place).
     const char* failsafe = nullptr;
-    if (nav.landing != msgs::LandingReason::kNone && landing.reason.empty()) {
+    const bool replaces = landing.reason == "home" && nav.landing == msgs::LandingReason::kLost;
+    if (nav.landing != msgs::LandingReason::kNone && (landing.reason.empty() || replaces)) {
       NoteLandingDecision(msgs::ToString(nav.landing), tr);
       if (IsFailsafe(landing.reason)) failsafe = landing.reason.c_str();
     }

@@ -67,6 +67,19 @@ class Mission {
   // Every height flown raised by this much from now on (0 ends a climb).
   void ClimbBy(double climb_m);
   void LandShort(const msgs::NavEstimate& est, msgs::TimeNs t, std::string reason, msgs::LandingReason why);
+  // A descent to home that lost its fix: from t it is a landing in place on an
+  // unsupported estimate (its reason becomes kLost; a note says so).
+  void LoseHomeLanding(msgs::TimeNs t, std::string note) {
+    if (out_.state != msgs::NavState::kDescend || landing_reason_ != msgs::LandingReason::kHome) return;
+    landing_reason_ = msgs::LandingReason::kLost;
+    Note(t, std::move(note));
+  }
+  // Over home, holding before the descent (home_hold_s).
+  bool over_home() const { return out_.state == msgs::NavState::kReturn && home_reached_t_ >= 0; }
+  // The hold over home starts again at t: the descent waits (for a fix to confirm home).
+  void RestartHomeHold(msgs::TimeNs t) {
+    if (over_home()) home_reached_t_ = t;
+  }
 
  private:
   void Transition(msgs::NavState to, msgs::TimeNs t, std::string reason);
