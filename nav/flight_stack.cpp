@@ -173,6 +173,8 @@ void FlightStack::JudgeHealth(msgs::TimeNs t) {
   in.accel_bias_mps2 = estimator_.eskf().accel_bias().lpNorm<Eigen::Infinity>();
   in.baro_refusals = c.baro_rejected + c.baro_resets;
   in.gps_refusals = c.gps_position_rejected + c.gps_resets;
+  in.odometry_refusals = c.velocity2d_rejected;
+  in.mag_refusals = c.mag_rejected;
   in.motor_failing = motor_monitor_.failing();
   flying_ = in.flying;
   if (health_.Update(in)) {
@@ -219,8 +221,8 @@ void FlightStack::GuardHomeLanding(msgs::TimeNs t) {
   }
   if (home_wait_since_ < 0) {
     home_wait_since_ = t;
-    mission_.Note(t, "lost: over home with no fix to confirm it; waiting up to " + Range::Text(lp.reacquire_s) +
-                         " s for one");
+    mission_.Note(
+        t, "lost: over home with no fix to confirm it; waiting up to " + Range::Text(lp.reacquire_s) + " s for one");
   }
   if (msgs::ToSeconds(t - home_wait_since_) < lp.reacquire_s) {
     mission_.RestartHomeHold(t);
@@ -235,6 +237,7 @@ void FlightStack::GuardFaults(msgs::TimeNs t) {
   const FaultFailsafeParams& p = params_.mission.faults;
   if (!p.enabled) return;
   const std::uint32_t checks = health_.status().checks;
+  // (Not for kCheckMagInconsistent: the gate already refuses what disagrees.)
   const bool mag_bad = checks & (msgs::kCheckMagStuck | msgs::kCheckMagSilent | msgs::kCheckMagImplausible);
   const bool baro_bad = checks & msgs::kCheckBaroStuck;
   if (p.exclude_mag && mag_bad != mag_excluded_) {

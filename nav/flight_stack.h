@@ -66,7 +66,7 @@ class FlightStack {
   msgs::NavState state() const { return mission_.state(); }
   // The integrity monitor's judgement of the estimate (nav/integrity/nav_health.h).
   const msgs::NavHealth& health() const { return health_.status(); }
-  msgs::NavStatus Status(msgs::TimeNs t) const { return {t, mission_.state()}; }
+  msgs::NavStatus Status(msgs::TimeNs t) const { return {t, mission_.state(), health_.status().state}; }
 
   // What the nav reports about itself (rig/base/msgs/nav_report.h): its telemetry now,
   // and at the end of a flight its account of it. The rig records and judges these;
@@ -123,7 +123,7 @@ class FlightStack {
   bool flying_ = false;                       // in the air, as JudgeHealth last judged it
   msgs::TimeNs critical_failing_since_ = -1;  // a critical sensor's check failing since
   bool mag_excluded_ = false, baro_excluded_ = false;
-  bool fault_landing_ = false;  // the sensor or motor failsafe has decided
+  bool fault_landing_ = false;         // the sensor or motor failsafe has decided
   msgs::TimeNs home_wait_since_ = -1;  // over home, waiting for a fix since
   msgs::TimeNs last_autopilot_t_ = -1;
 };

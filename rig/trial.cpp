@@ -474,6 +474,8 @@ struct Trial::Impl {
                         {"first_at_s", failsafe_first_t < 0 ? -1.0 : msgs::ToSeconds(failsafe_first_t)},
                         {"last_restored_at_s", failsafe_restored_t < 0 ? -1.0 : msgs::ToSeconds(failsafe_restored_t)},
                         {"state_at_end", nav::ToString(failsafe_state)}};
+    // What the flight controller last heard of the companion's health (/drone/status/ros).
+    m["fc_heard_nav_health"] = msgs::ToString(two->flight_controller().companion_health());
   }
 
   void AddVisionMetrics(const msgs::NavReport& report) {

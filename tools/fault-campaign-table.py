@@ -6,8 +6,14 @@
 Reads each run's results.jsonl (`boomerang trials` with a `fault` variable) and prints a
 Markdown table: trials, detected (and how: the nav's health, a failsafe), the median and
 maximum detection delay, success within the scenario's radius (summary.json's), the home
-error's median, and the outcomes and endings. "harmless" counts the undetected faults
-whose trial still got home. Uses only the standard library.
+error's median, and the outcomes and endings.
+
+A sign of trouble long after a fault began is seldom the fault's: the rig credits the
+nav's first new sign after the start to every fault already started (docs/faults.md), so
+a harmless fault at 60 s is "detected" by the GPS-less return's first fix gap at 200 s.
+The table counts a fault detected when the sign came within --window seconds (30 by
+default) and lists the later ones apart; "harmless" counts the faults not detected in
+the window whose trial still landed home. Uses only the standard library.
 """
 import json
 import statistics
@@ -32,7 +38,7 @@ def fmt(v, digits=1):
     return "–" if v is None else f"{v:.{digits}f}"
 
 
-def main(runs):
+def main(runs, window):
     rows = defaultdict(list)
     for run in runs:
         for line in load(run):
@@ -41,13 +47,13 @@ def main(runs):
                 continue
             rows[kind].append(line)
     total = Counter()
-    print("| fault | trials | detected | harmless | detection delay median / max, s | home ≤ 5 m | "
-          "home error median, m | outcomes | endings |")
-    print("|---|---|---|---|---|---|---|---|---|")
+    print(f"| fault | trials | detected ≤ {window:g} s | later sign | harmless | missed | detection delay median / max, s | "
+          "home ≤ 5 m | home error median, m | outcomes | endings |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
     for kind in sorted(rows):
         lines = rows[kind]
         n = len(lines)
-        detected, delays, harmless, started = 0, [], 0, 0
+        detected, delays, harmless, started, late = 0, [], 0, 0, 0
         outcomes, endings = Counter(), Counter()
         errors = []
         success = 0
@@ -61,10 +67,12 @@ def main(runs):
             if not f.get("started", False):
                 continue
             started += 1
-            if f.get("detected"):
+            if f.get("detected") and f["detection_delay_s"] <= window:
                 detected += 1
                 delays.append(f["detection_delay_s"])
-            elif l.get("success"):
+                continue
+            late += 1 if f.get("detected") else 0
+            if l.get("success"):
                 harmless += 1
         total["trials"] += n
         total["started"] += started
@@ -77,18 +85,26 @@ def main(runs):
             total["outcome." + k] += v
         not_started = n - started
         trials = f"{n}" + (f" ({not_started} ended before it)" if not_started else "")
-        print(f"| {kind} | {trials} | {detected}/{started} | {harmless} | {fmt(median(delays))} / "
+        total["late"] += late
+        missed = started - detected - harmless
+        total["missed"] += missed
+        print(f"| {kind} | {trials} | {detected}/{started} | {late} | {harmless} | {missed} | {fmt(median(delays))} / "
               f"{fmt(max(delays) if delays else None)} | {success}/{n} | {fmt(median(errors), 2)} | "
               f"{', '.join(f'{k} {v}' for k, v in sorted(outcomes.items()))} | "
               f"{', '.join(f'{k} {v}' for k, v in sorted(endings.items()))} |")
     print()
-    print(f"All: {total['trials']} trials, {total['started']} faults started, {total['detected']} detected, "
-          f"{total['harmless']} undetected but home (harmless), {total['success']} home within the radius; endings: "
+    print(f"All: {total['trials']} trials, {total['started']} faults started, {total['detected']} detected within "
+          f"{window:g} s, {total['late']} with only a later sign, {total['harmless']} not detected but home (harmless), {total['missed']} missed (not detected, not home), {total['success']} home within the radius; endings: "
           + ", ".join(f"{k[7:]} {v}" for k, v in sorted(total.items()) if k.startswith("ending."))
           + "; outcomes: " + ", ".join(f"{k[8:]} {v}" for k, v in sorted(total.items()) if k.startswith("outcome.")))
 
 
 if __name__ == "__main__":
-    if len(sys.argv) < 2:
+    args = sys.argv[1:]
+    window = 30.0
+    if len(args) >= 2 and args[0] == "--window":
+        window = float(args[1])
+        args = args[2:]
+    if not args:
         sys.exit(__doc__)
-    main(sys.argv[1:])
+    main(args, window)

@@ -53,6 +53,7 @@ void FlightController::OnControl(const msgs::AttitudeHeightCommand& cmd) {
 
 void FlightController::OnNavStatus(const msgs::NavStatus& status) {
   latest_t_ = std::max(latest_t_, status.t_sample);
+  companion_health_ = status.health;
   const bool enabled = msgs::MotorsEnabledIn(status.state);
   if (enabled && !armed_) armed_t_ = status.t_sample;
   if (!enabled && armed_) failsafe_.Reset();

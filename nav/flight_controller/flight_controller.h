@@ -41,6 +41,8 @@ class FlightController {
   // /drone/status/ros: armed while MotorsEnabledIn(state). Arming starts the failsafe's
   // timer (a link dead from the start also trips it); disarming resets the failsafe.
   void OnNavStatus(const msgs::NavStatus& status);
+  // The companion's own judgement of its estimate, as its last status said.
+  msgs::NavHealthState companion_health() const { return companion_health_; }
 
   // At the stabiliser's rate (params.stabiliser.rate_hz). Zero power, and the stabiliser
   // reset, while disarmed, before the AHRS has levelled and once the failsafe has landed.
@@ -80,6 +82,7 @@ class FlightController {
   msgs::RcFrame rc_;
   bool has_command_ = false;
   bool armed_ = false;
+  msgs::NavHealthState companion_health_ = msgs::NavHealthState::kHealthy;
   msgs::TimeNs armed_t_ = 0;
   msgs::TimeNs latest_t_ = 0;  // the newest sensor or status stamp: the FC's clock
   double thrust_ratio_ = 0.0;

@@ -102,6 +102,8 @@ bool NavHealthMonitor::Update(const NavHealthInputs& in) {
   last_update_t_ = in.t;
   baro_refusal_rate_ = Rate(baro_refusal_rate_, &baro_refusals_, in.baro_refusals, dt_s);
   gps_refusal_rate_ = Rate(gps_refusal_rate_, &gps_refusals_, in.gps_refusals, dt_s);
+  odometry_refusal_rate_ = Rate(odometry_refusal_rate_, &odometry_refusals_, in.odometry_refusals, dt_s);
+  mag_refusal_rate_ = Rate(mag_refusal_rate_, &mag_refusals_, in.mag_refusals, dt_s);
   flying_ = in.flying;
   if (!in.flying) {
     // On the ground the clocks wait for the take-off and the stuck counts restart (a
@@ -141,6 +143,8 @@ bool NavHealthMonitor::Update(const NavHealthInputs& in) {
   if (in.accel_bias_mps2 > params_.accel_bias_bound_mps2) failed |= msgs::kCheckAccelBias;
   if (baro_refusal_rate_ > params_.refusal_rate_bound_hz) failed |= msgs::kCheckBaroInconsistent;
   if (gps_refusal_rate_ > params_.refusal_rate_bound_hz) failed |= msgs::kCheckGpsInconsistent;
+  if (odometry_refusal_rate_ > params_.refusal_rate_bound_hz) failed |= msgs::kCheckOdometryInconsistent;
+  if (mag_refusal_rate_ > params_.refusal_rate_bound_hz) failed |= msgs::kCheckMagInconsistent;
   if (in.flying && mag_rest_count_ == kMagRestSamples) {
     const double rest = mag_rest_sum_ / kMagRestSamples;
     if (std::abs(mag_strength_ - rest) > params_.mag_strength_tolerance * rest) failed |= msgs::kCheckMagImplausible;

@@ -9,7 +9,8 @@
 //             position fix for degraded_after_s in flight, map fixes inconsistent with
 //             the filter (their mean NIS past its bound), or a sensor failing one of its
 //             checks (stuck, silent, a bias estimate past its bound, refused by the
-//             filter again and again, a field of the wrong strength, a frozen or blind
+//             filter's chi-square gate again and again: barometer, GPS, odometry,
+//             magnetometer; a field of the wrong strength, a frozen or blind
 //             camera, a motor not giving its thrust);
 //   healthy   otherwise.
 // The failing checks are msgs::NavCheck bits (status().checks).
@@ -36,9 +37,11 @@ struct NavHealthInputs {
   std::int64_t velocity_fixes = 0;  // odometry velocities fused so far
   double gyro_bias_radps = 0.0;     // the filter's bias estimates, largest axis
   double accel_bias_mps2 = 0.0;
-  std::int64_t baro_refusals = 0;  // barometer heights refused or reset to, so far
-  std::int64_t gps_refusals = 0;   // GPS positions refused or reset to, so far
-  bool motor_failing = false;      // the motor monitor's verdict
+  std::int64_t baro_refusals = 0;      // barometer heights refused or reset to, so far
+  std::int64_t gps_refusals = 0;       // GPS positions refused or reset to, so far
+  std::int64_t odometry_refusals = 0;  // odometry velocities refused, so far
+  std::int64_t mag_refusals = 0;       // magnetometer headings refused, so far
+  bool motor_failing = false;          // the motor monitor's verdict
 };
 
 class NavHealthMonitor {
@@ -79,8 +82,8 @@ class NavHealthMonitor {
   std::int64_t position_fixes_ = -1, velocity_fixes_ = -1;
   msgs::TimeNs last_position_t_ = -1, last_aid_t_ = -1;
   msgs::TimeNs last_imu_t_ = -1, last_baro_t_ = -1, last_mag_t_ = -1, last_update_t_ = -1;
-  std::int64_t baro_refusals_ = -1, gps_refusals_ = -1;
-  double baro_refusal_rate_ = 0.0, gps_refusal_rate_ = 0.0;
+  std::int64_t baro_refusals_ = -1, gps_refusals_ = -1, odometry_refusals_ = -1, mag_refusals_ = -1;
+  double baro_refusal_rate_ = 0.0, gps_refusal_rate_ = 0.0, odometry_refusal_rate_ = 0.0, mag_refusal_rate_ = 0.0;
   // The field's strength at rest: the mean of the first samples on the ground.
   double mag_rest_sum_ = 0.0;
   int mag_rest_count_ = 0;

@@ -35,8 +35,9 @@ struct NavHealthParams {
   // rad/s, m/s^2.
   double gyro_bias_bound_radps = 0.05;
   double accel_bias_bound_mps2 = 0.5;
-  // The filter refusing (or resetting to) a sensor more than this often, as a rate over
-  // refusal_window_s: the sensor disagrees with everything else, 1/s and s.
+  // The filter's chi-square gate refusing (or the filter resetting to) a sensor more than
+  // this often, as a rate over refusal_window_s: the barometer, the GPS, the odometry or
+  // the magnetometer disagrees with everything else, 1/s and s.
   double refusal_rate_bound_hz = 1.0;
   double refusal_window_s = 10.0;
   // The field's strength in flight more than this fraction from its strength at rest

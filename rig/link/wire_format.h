@@ -23,7 +23,7 @@ inline constexpr int kControlBytes = kQuaternionBytes + kFloat32Bytes + 1;  // 3
 inline constexpr int kVehicleStatusBytes = 3;
 
 // /drone/status/ros, companion -> FC (NavStatus): the mission mode, std_msgs/UInt8 as in
-// the paper.
+// the paper, with the nav's health in bits 5-6 of the same byte.
 inline constexpr int kNavStatusBytes = 1;
 
 // /drone/barometer, FC -> companion (BaroSample): stamp (8) + pressure uint32 Pa (4), the

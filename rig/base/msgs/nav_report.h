@@ -24,10 +24,6 @@ enum class NavFrameOrigin : std::uint8_t {
   kGps = 1,      // the GPS's ENU origin, once a fix has been fused
 };
 
-// The nav's judgement of its own estimate (nav/integrity/nav_health.h).
-enum class NavHealthState : std::uint8_t { kHealthy = 0, kDegraded = 1, kLost = 2 };
-const char* ToString(NavHealthState s);  // healthy, degraded, lost
-
 // The integrity monitor's checks, a bit each; NavHealth::checks holds those failing.
 enum NavCheck : std::uint32_t {
   kCheckSigmaLost = 1u << 0,        // horizontal sigma past the lost bound
@@ -41,15 +37,17 @@ enum NavCheck : std::uint32_t {
   kCheckImuSilent = 1u << 8,  // no IMU sample for too long
   kCheckBaroSilent = 1u << 9,
   kCheckMagSilent = 1u << 10,
-  kCheckGyroBias = 1u << 11,          // the filter's gyro bias estimate implausibly large
-  kCheckAccelBias = 1u << 12,         // ... its accelerometer bias estimate
-  kCheckBaroInconsistent = 1u << 13,  // the filter keeps refusing the barometer
-  kCheckGpsInconsistent = 1u << 14,   // ... the GPS
-  kCheckMagImplausible = 1u << 15,    // the field's strength far from the one at take-off
-  kCheckCameraFrozen = 1u << 16,      // frames repeat bit for bit
-  kCheckCameraBlind = 1u << 17,       // frames without features, one after another
-  kCheckMotor = 1u << 18,             // a motor not giving the thrust asked of it
-  kCheckCount = 19,
+  kCheckGyroBias = 1u << 11,              // the filter's gyro bias estimate implausibly large
+  kCheckAccelBias = 1u << 12,             // ... its accelerometer bias estimate
+  kCheckBaroInconsistent = 1u << 13,      // the filter keeps refusing the barometer
+  kCheckGpsInconsistent = 1u << 14,       // ... the GPS
+  kCheckMagImplausible = 1u << 15,        // the field's strength far from the one at take-off
+  kCheckCameraFrozen = 1u << 16,          // frames repeat bit for bit
+  kCheckCameraBlind = 1u << 17,           // frames without features, one after another
+  kCheckMotor = 1u << 18,                 // a motor not giving the thrust asked of it
+  kCheckOdometryInconsistent = 1u << 19,  // the filter keeps refusing the visual odometry
+  kCheckMagInconsistent = 1u << 20,       // ... the magnetometer's heading
+  kCheckCount = 21,
 };
 // "IMU stuck", "barometer silent", ...: the name of one check bit.
 const char* NavCheckName(std::uint32_t bit);

@@ -56,6 +56,10 @@ const char* NavCheckName(std::uint32_t bit) {
       return "camera blind";
     case kCheckMotor:
       return "motor failing";
+    case kCheckOdometryInconsistent:
+      return "odometry inconsistent";
+    case kCheckMagInconsistent:
+      return "magnetometer inconsistent";
     default:
       return "?";
   }

@@ -54,11 +54,18 @@ struct VehicleStatus {
   double thrust_ratio = 0.0;      // collective thrust over the hover thrust
 };
 
-// /drone/status/ros: the mission mode. The flight controller arms on it: its motors may
-// spin while the mission is between take-off and touchdown.
+// The nav's judgement of its own estimate (nav/integrity/nav_health.h).
+enum class NavHealthState : std::uint8_t { kHealthy = 0, kDegraded = 1, kLost = 2 };
+const char* ToString(NavHealthState s);  // healthy, degraded, lost
+
+// /drone/status/ros: the mission mode and the nav's health (one UInt8 on the wire, as in
+// the paper: the mode in its low five bits, the health in the next two). The flight
+// controller arms on the mode: its motors may spin while the mission is between take-off
+// and touchdown.
 struct NavStatus {
   TimeNs t_sample = 0;
   NavState state = NavState::kIdle;
+  NavHealthState health = NavHealthState::kHealthy;
 };
 
 // The mission modes in which the motors may spin.

@@ -326,3 +326,25 @@ TEST_CASE("Nav health: the motor monitor's verdict degrades it", "[integrity]") 
   CHECK(m.status().state == NavHealthState::kDegraded);
   CHECK(m.status().reason == "motor failing");
 }
+
+TEST_CASE("Nav health: the odometry and the magnetometer refused again and again", "[integrity]") {
+  nav::NavHealthMonitor m({});
+  for (int k = 0; k <= 1000; ++k) {  // 10 s at 100 Hz
+    nav::NavHealthInputs in = Aided(static_cast<msgs::TimeNs>(k) * kStepNs);
+    in.odometry_refusals = k / 200;  // one every 2 s: within the bound
+    in.mag_refusals = k / 200;
+    m.Update(in);
+    REQUIRE(m.status().checks == 0u);
+  }
+  nav::NavHealthMonitor odo({}), mag({});
+  for (int k = 0; k <= 1000; ++k) {
+    nav::NavHealthInputs a = Aided(static_cast<msgs::TimeNs>(k) * kStepNs), b = a;
+    a.odometry_refusals = k / 10;  // every odometry fix at 10 Hz
+    b.mag_refusals = k / 5;        // 20 a second
+    odo.Update(a);
+    mag.Update(b);
+  }
+  CHECK(odo.status().checks == msgs::kCheckOdometryInconsistent);
+  CHECK(odo.status().reason == "odometry inconsistent");
+  CHECK(mag.status().checks == msgs::kCheckMagInconsistent);
+}
