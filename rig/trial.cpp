@@ -240,7 +240,7 @@ struct Trial::Impl {
   void StepOneStack(const physics::Truth& tr, std::int64_t tick) {
     const msgs::TimeNs t = tr.t;
     // 3 camera: the frame shares the task's buffer; it is delivered this same tick.
-    // A blackout: no frame is taken, none reaches the nav.
+    // A fault may keep the frame from being taken (off, intermittent) or change it.
     if (CameraDue(tick, t)) {
       msgs::Image frame;
       if (faults.Image(camera->Capture(tr), &frame)) camera_topic.Publish(frame, tick);

@@ -163,3 +163,45 @@ TEST_CASE("A frame that arrives while the companion is busy is dropped; a result
   CHECK(r.metrics.at("frame_drop_rate").get<double>() == Approx(static_cast<double>(dropped) / frames).margin(1e-4));
   CHECK(r.metrics.at("vision_latency_p95_ms").get<double>() > 500.0);
 }
+
+TEST_CASE(
+    "Two computers: the link's faults: off is a cut the FC's failsafe meets, intermittent and delay act "
+    "per message",
+    "[two_computers][faults]") {
+  const std::string hover = SourcePath("data/scenarios/hover.yaml");
+  // The link's off fault for 9 s from 20 s: the same cut as link.outage, the same failsafe.
+  const rig::Scenario off = rig::LoadScenario(
+      hover, {"timing.profile=pc", "faults=[{component: link, type: off, start_s: 20, duration_s: 9}]"});
+  const rig::TrialResult r = rig::Trial(off, 1).Run();
+  const nlohmann::json& fs = r.metrics.at("fc_failsafe");
+  INFO("outcome " << r.outcome << ", failsafe " << fs.dump() << ", link " << r.metrics.at("link").dump());
+  CHECK(fs.at("engagements") == 1);
+  CHECK(fs.at("first_at_s").get<double>() == Approx(20.5).margin(0.02));
+  CHECK(fs.at("last_restored_at_s").get<double>() == Approx(29.0).margin(0.05));
+  CHECK(r.metrics.at("link").at("fault_dropped").get<std::int64_t>() > 100);
+  REQUIRE(r.faults.size() == 1);
+  CHECK(r.faults[0].name == "link.off");
+  CHECK(r.faults[0].end_s == Approx(29.0).margin(0.01));
+  CHECK(r.faults[0].detected_at_s > 20.0);  // the companion hears nothing from the FC: its sensors go silent
+  CHECK(r.outcome == "landed");
+  CHECK(r.home_error_m < 2.0);
+
+  // A fifth of the messages lost from 20 s to the end; and a 0.2 s delay: neither engages
+  // the failsafe (commands still come within its 0.5 s), both are counted or felt.
+  const rig::Scenario lossy = rig::LoadScenario(
+      hover, {"timing.profile=pc", "faults=[{component: link, type: intermittent, start_s: 20, severity: 0.2}]"});
+  const rig::TrialResult l = rig::Trial(lossy, 1).Run();
+  const std::int64_t dropped = l.metrics.at("link").at("fault_dropped").get<std::int64_t>();
+  const std::int64_t sent = l.metrics.at("link").at("fc_to_companion").at("sent").get<std::int64_t>() +
+                            l.metrics.at("link").at("companion_to_fc").at("sent").get<std::int64_t>();
+  CHECK(dropped > 0);
+  CHECK(l.metrics.at("fc_failsafe").at("engagements") == 0);
+  CHECK(l.outcome == "landed");
+  INFO("dropped " << dropped << " of " << (dropped + sent));
+  const rig::Scenario slow = rig::LoadScenario(
+      hover, {"timing.profile=pc", "faults=[{component: link, type: delay, start_s: 20, delay_s: 0.2}]"});
+  const rig::TrialResult d = rig::Trial(slow, 1).Run();
+  CHECK(d.metrics.at("link").at("fault_dropped").get<std::int64_t>() == 0);
+  CHECK(d.state_hash != rig::Trial(rig::LoadScenario(hover, {"timing.profile=pc"}), 1).Run().state_hash);
+  CHECK(d.outcome == "landed");
+}
