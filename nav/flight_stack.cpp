@@ -49,7 +49,7 @@ const msgs::VisionFrameReport* FlightStack::FinishFrame() {
   if (!vision_) return nullptr;
   vision_->Apply(estimator_);
   const msgs::VisionFrameReport& frame = vision_->last_frame();
-  health_.OnFrame(frame.repeated, frame.processed, frame.features);
+  health_.OnFrame(frame);
   if (vision_->fixes_gated() != fixes_gated_seen_) {
     fixes_gated_seen_ = vision_->fixes_gated();
     health_.OnMapFixNis(vision_->last_fix_nis());
@@ -269,7 +269,8 @@ void FlightStack::GuardFaults(msgs::TimeNs t) {
   // a barometer silent while the status is too is the link's silence (the command-loss
   // failsafe's business), not the barometer's.
   const bool link_quiet = thrust_from_status_ && msgs::ToSeconds(t - last_status_t_) > params_.health.silent_after_s;
-  const std::uint32_t critical = msgs::kCheckImuStuck | msgs::kCheckImuSilent | msgs::kCheckBaroStuck |
+  const std::uint32_t critical = msgs::kCheckImuStuck | msgs::kCheckImuSilent | msgs::kCheckGyroNoisy |
+                                 msgs::kCheckBaroStuck |
                                  (link_quiet ? 0u : static_cast<std::uint32_t>(msgs::kCheckBaroSilent));
   if (!(checks & critical)) {
     critical_failing_since_ = -1;

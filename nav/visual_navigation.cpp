@@ -67,7 +67,10 @@ void VisualNavigation::Process(const msgs::Image& frame, const Estimator& estima
   outcome_ = msgs::VisionFrameReport{};
   outcome_.t = t;
   outcome_.gps_good = gps_good;
-  outcome_.repeated = fingerprint_.Repeats(frame.pixels);
+  const FrameLook look = fingerprint_.Look(frame.pixels);
+  outcome_.repeated = look.repeats;
+  outcome_.mean_dn = look.mean_dn;
+  outcome_.contrast_dn = look.contrast_dn;
   if (!estimator.initialized()) return;
   had_gps_ = had_gps_ || gps_good;
 

@@ -12,6 +12,8 @@ namespace {
 constexpr double kNisCap = 100.0;
 // Samples of the field at rest that make its reference strength.
 constexpr int kMagRestSamples = 50;
+// The IMU noise estimate's time constant, s.
+constexpr double kNoiseWindowS = 1.0;
 
 std::string Seconds(msgs::TimeNs dt) {
   char text[32];
@@ -32,17 +34,38 @@ bool SilentSince(msgs::TimeNs last, msgs::TimeNs now, double bound_s) {
 NavHealthMonitor::NavHealthMonitor(const NavHealthParams& params)
     : params_((ValidateParams("nav.health", params), params)),
       baro_stuck_(params.stuck_samples),
-      mag_stuck_(params.stuck_samples),
       nis_(static_cast<std::size_t>(params_.nis_window), 0.0) {
   imu_stuck_.fill(StuckDetector<1>(params.stuck_samples));
+  mag_stuck_.fill(StuckDetector<1>(params.stuck_samples));
 }
 
 void NavHealthMonitor::OnImu(const msgs::ImuSample& imu) {
+  const double dt = last_imu_t_ < 0 ? 0.0 : msgs::ToSeconds(imu.t_sample - last_imu_t_);
   last_imu_t_ = imu.t_sample;
-  for (int k = 0; k < 3; ++k) {
-    imu_stuck_[k].Observe({imu.specific_force_B[k]});
-    imu_stuck_[3 + k].Observe({imu.w_WB_B[k]});
+  // Second differences remove the motion's rate and its steady change: what is left at
+  // 1 kHz is the sensor's white noise (6 sigma^2 in the mean square).
+  const double k = -std::expm1(-dt / kNoiseWindowS);
+  for (int i = 0; i < 6; ++i) {
+    const double v = i < 3 ? imu.specific_force_B[i] : imu.w_WB_B[i - 3];
+    if (imu_samples_ >= 2) {
+      const double d2 = v - 2.0 * imu_prev_[i] + imu_prev2_[i];
+      imu_d2_[i] += (imu_samples_ == 2 ? 1.0 : k) * (d2 * d2 - imu_d2_[i]);
+    }
+    imu_prev2_[i] = imu_prev_[i];
+    imu_prev_[i] = v;
   }
+  if (imu_samples_ < 3) ++imu_samples_;
+  for (int i = 0; i < 3; ++i) {
+    imu_stuck_[i].Observe({imu.specific_force_B[i]});
+    imu_stuck_[3 + i].Observe({imu.w_WB_B[i]});
+  }
+}
+
+double NavHealthMonitor::ImuNoise(int which) const {
+  if (imu_samples_ < 3) return 0.0;
+  double worst = 0.0;
+  for (int i = 3 * which; i < 3 * which + 3; ++i) worst = std::max(worst, imu_d2_[i]);
+  return std::sqrt(worst / 6.0);
 }
 
 void NavHealthMonitor::OnBaro(const msgs::BaroSample& baro) {
@@ -52,7 +75,7 @@ void NavHealthMonitor::OnBaro(const msgs::BaroSample& baro) {
 
 void NavHealthMonitor::OnMag(const msgs::MagSample& mag) {
   last_mag_t_ = mag.t_sample;
-  mag_stuck_.Observe({mag.field_B.x(), mag.field_B.y(), mag.field_B.z()});
+  for (int i = 0; i < 3; ++i) mag_stuck_[i].Observe({mag.field_B[i]});
   mag_strength_ = mag.field_B.norm();
   if (!flying_ && mag_rest_count_ < kMagRestSamples) {
     mag_rest_sum_ += mag_strength_;
@@ -69,13 +92,16 @@ void NavHealthMonitor::OnMapFixNis(double nis) {
   nis_count_ = std::min(nis_count_ + 1, nis_.size());
 }
 
-void NavHealthMonitor::OnFrame(bool repeated, bool processed, int features) {
+void NavHealthMonitor::OnFrame(const msgs::VisionFrameReport& frame) {
+  last_frame_t_ = frame.t;
   if (!flying_) {
-    frozen_run_ = blind_run_ = 0;
+    frozen_run_ = blind_run_ = exposure_run_ = 0;
     return;
   }
-  frozen_run_ = repeated ? frozen_run_ + 1 : 0;
-  if (processed) blind_run_ = features < params_.blind_features ? blind_run_ + 1 : 0;
+  frozen_run_ = frame.repeated ? frozen_run_ + 1 : 0;
+  if (frame.processed) blind_run_ = frame.features < params_.blind_features ? blind_run_ + 1 : 0;
+  const bool exposed_wrong = frame.mean_dn < params_.dark_mean_dn || frame.mean_dn > params_.bright_mean_dn;
+  exposure_run_ = exposed_wrong ? exposure_run_ + 1 : 0;
 }
 
 double NavHealthMonitor::map_fix_nis_mean() const {
@@ -110,8 +136,9 @@ bool NavHealthMonitor::Update(const NavHealthInputs& in) {
     // vehicle at rest with a quiet sensor may repeat a reading).
     last_position_t_ = last_aid_t_ = in.t;
     for (StuckDetector<1>& d : imu_stuck_) d.Reset();
+    imu_samples_ = 0;  // and the noise estimates (a touchdown's shock is no sensor noise)
     baro_stuck_.Reset();
-    mag_stuck_.Reset();
+    for (StuckDetector<1>& d : mag_stuck_) d.Reset();
   }
 
   std::uint32_t failed = 0;
@@ -134,7 +161,9 @@ bool NavHealthMonitor::Update(const NavHealthInputs& in) {
     if (d.stuck()) failed |= msgs::kCheckImuStuck;
   }
   if (baro_stuck_.stuck()) failed |= msgs::kCheckBaroStuck;
-  if (mag_stuck_.stuck()) failed |= msgs::kCheckMagStuck;
+  for (const StuckDetector<1>& d : mag_stuck_) {
+    if (d.stuck()) failed |= msgs::kCheckMagStuck;
+  }
   const double silent = params_.silent_after_s;
   if (SilentSince(last_imu_t_, in.t, silent)) failed |= msgs::kCheckImuSilent;
   if (SilentSince(last_baro_t_, in.t, silent)) failed |= msgs::kCheckBaroSilent;
@@ -150,6 +179,12 @@ bool NavHealthMonitor::Update(const NavHealthInputs& in) {
     if (std::abs(mag_strength_ - rest) > params_.mag_strength_tolerance * rest) failed |= msgs::kCheckMagImplausible;
   }
   if (frozen_run_ >= params_.frozen_frames) failed |= msgs::kCheckCameraFrozen;
+  if (in.flying && SilentSince(last_frame_t_, in.t, params_.camera_silent_after_s)) {
+    failed |= msgs::kCheckCameraSilent;
+  }
+  if (exposure_run_ >= params_.exposure_frames) failed |= msgs::kCheckCameraExposure;
+  if (in.flying && ImuNoise(1) > params_.gyro_noise_bound_radps) failed |= msgs::kCheckGyroNoisy;
+  if (in.flying && ImuNoise(0) > params_.accel_noise_bound_mps2) failed |= msgs::kCheckAccelNoisy;
   if (blind_run_ >= params_.blind_frames) failed |= msgs::kCheckCameraBlind;
   if (in.motor_failing) failed |= msgs::kCheckMotor;
   status_.checks = failed;

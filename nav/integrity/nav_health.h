@@ -54,9 +54,9 @@ class NavHealthMonitor {
   void OnMag(const msgs::MagSample& mag);
   // Each map fix offered to the filter: its NIS (2 dof), refused ones included.
   void OnMapFixNis(double nis);
-  // Each camera frame: bit for bit the previous one; whether the front end looked at
-  // it, and the features it found.
-  void OnFrame(bool repeated, bool processed, int features);
+  // Each camera frame: what the vision made of it (its time, bit for bit the previous
+  // one, whether the front end looked at it and the features it found, its brightness).
+  void OnFrame(const msgs::VisionFrameReport& frame);
 
   // Judges the status; true when the state changed (status().reason then says why; it
   // is the reason as of the change).
@@ -67,6 +67,9 @@ class NavHealthMonitor {
 
  private:
   std::string Reason(std::uint32_t failed, const NavHealthInputs& in) const;
+  // The IMU's estimated white-noise sigma per sample, the largest axis: accelerometer
+  // (which = 0) or gyro (1).
+  double ImuNoise(int which) const;
   // Refusals per second over the window, decayed exponentially.
   double Rate(double rate, std::int64_t* last, std::int64_t now, double dt_s) const;
 
@@ -74,7 +77,7 @@ class NavHealthMonitor {
   msgs::NavHealth status_;
   std::array<StuckDetector<1>, 6> imu_stuck_;  // each axis of the accelerometer, then of the gyro
   StuckDetector<1> baro_stuck_;
-  StuckDetector<3> mag_stuck_;
+  std::array<StuckDetector<1>, 3> mag_stuck_;  // each axis: one frozen axis is a stuck sensor
   bool flying_ = false;
   std::vector<double> nis_;  // a ring of the last nis_window values
   std::size_t nis_next_ = 0, nis_count_ = 0;
@@ -88,7 +91,13 @@ class NavHealthMonitor {
   double mag_rest_sum_ = 0.0;
   int mag_rest_count_ = 0;
   double mag_strength_ = 0.0;  // the latest sample's
-  int frozen_run_ = 0, blind_run_ = 0;
+  int frozen_run_ = 0, blind_run_ = 0, exposure_run_ = 0;
+  msgs::TimeNs last_frame_t_ = -1;
+  // The IMU's noise: per axis (accelerometer, then gyro) the last two samples and the
+  // running mean of the squared second difference (6 sigma^2 for white noise).
+  std::array<double, 6> imu_prev_{}, imu_prev2_{}, imu_d2_{};
+  int imu_samples_ = 0;
+  msgs::TimeNs last_imu_sample_t_ = -1;
 };
 
 }  // namespace boomerang::nav

@@ -49,6 +49,19 @@ struct NavHealthParams {
   int frozen_frames = 3;
   int blind_frames = 20;
   int blind_features = 10;
+  // In flight with frames seen before, none for this long: the camera is silent, s.
+  double camera_silent_after_s = 1.0;
+  // This many frames in a row darker or brighter than these means (grey levels 0-255):
+  // a lens covered, a sensor that stopped exposing, or one blinded.
+  int exposure_frames = 10;
+  double dark_mean_dn = 20.0;
+  double bright_mean_dn = 235.0;
+  // The IMU's white noise in flight, estimated from each axis's second differences over
+  // 1 s (the motion's own contribution at 1 kHz is a fraction of a milli-unit; the
+  // estimates restart on the ground, where a touchdown's shock is no noise): past these
+  // it is no working MEMS part (the datasheet's are 0.003 rad/s and 0.09 m/s^2 a sample).
+  double gyro_noise_bound_radps = 0.02;
+  double accel_noise_bound_mps2 = 1.0;
 
   template <class Archive>
   void Serialize(Archive* a) {
@@ -69,6 +82,12 @@ struct NavHealthParams {
     a->Visit("frozen_frames", frozen_frames, "", Range::Between(2, 100000));
     a->Visit("blind_frames", blind_frames, "", Range::Between(1, 100000));
     a->Visit("blind_features", blind_features, "", Range::Between(0, 100000));
+    a->Visit("camera_silent_after_s", camera_silent_after_s, "s", Range::Positive());
+    a->Visit("exposure_frames", exposure_frames, "", Range::Between(1, 100000));
+    a->Visit("dark_mean_dn", dark_mean_dn, "DN", Range::Between(0, 255));
+    a->Visit("bright_mean_dn", bright_mean_dn, "DN", Range::Between(0, 255));
+    a->Visit("gyro_noise_bound_radps", gyro_noise_bound_radps, "rad/s", Range::Positive());
+    a->Visit("accel_noise_bound_mps2", accel_noise_bound_mps2, "m/s^2", Range::Positive());
   }
 };
 

@@ -47,7 +47,11 @@ enum NavCheck : std::uint32_t {
   kCheckMotor = 1u << 18,                 // a motor not giving the thrust asked of it
   kCheckOdometryInconsistent = 1u << 19,  // the filter keeps refusing the visual odometry
   kCheckMagInconsistent = 1u << 20,       // ... the magnetometer's heading
-  kCheckCount = 21,
+  kCheckCameraSilent = 1u << 21,          // no frame for too long
+  kCheckCameraExposure = 1u << 22,        // frames too dark or too bright, one after another
+  kCheckGyroNoisy = 1u << 23,             // the gyro far noisier than any working one
+  kCheckAccelNoisy = 1u << 24,            // ... the accelerometer
+  kCheckCount = 25,
 };
 // "IMU stuck", "barometer silent", ...: the name of one check bit.
 const char* NavCheckName(std::uint32_t bit);
@@ -93,6 +97,8 @@ struct VisionFrameReport {
   std::int64_t comparisons = 0;   // descriptor distances computed against the map
   bool odometry_tracked = false;  // matched against the odometry keyframe
   bool repeated = false;          // bit for bit the previous frame (of a textured image): frozen
+  double mean_dn = 0.0;           // its brightness, grey levels 0-255 (a sparse grid)
+  double contrast_dn = 0.0;       // ... and its contrast (their standard deviation)
 };
 
 // Counters of what the error-state filter did with its inputs.

@@ -60,6 +60,14 @@ const char* NavCheckName(std::uint32_t bit) {
       return "odometry inconsistent";
     case kCheckMagInconsistent:
       return "magnetometer inconsistent";
+    case kCheckCameraSilent:
+      return "camera silent";
+    case kCheckCameraExposure:
+      return "camera exposure";
+    case kCheckGyroNoisy:
+      return "gyro noisy";
+    case kCheckAccelNoisy:
+      return "accelerometer noisy";
     default:
       return "?";
   }

@@ -1,6 +1,10 @@
 #include "nav/integrity/nav_health.h"
 
+#include <cmath>
+
 #include <catch2/catch.hpp>
+
+#include "rig/base/rng.h"
 
 using namespace boomerang;
 using msgs::NavHealthState;
@@ -161,12 +165,23 @@ struct LiveSensors {
     imu.specific_force_B = Eigen::Vector3d(0.01 * (i % 7), -0.01 * (i % 5), 9.81 + 0.001 * (i % 11));
     imu.w_WB_B = Eigen::Vector3d(1e-4 * (i % 13), -1e-4 * (i % 3), 2e-4 * (i % 17));
     baro.pressure_pa = 99000 + static_cast<std::uint32_t>(i % 5);
-    mag.field_B = Eigen::Vector3d(2e-5 + 1e-8 * (i % 7), 1e-6, -4.5e-5);
+    mag.field_B = Eigen::Vector3d(2e-5 + 1e-8 * (i % 7), 1e-6 + 1e-9 * (i % 5), -4.5e-5 + 1e-9 * (i % 3));
     if (imu_on) m.OnImu(imu);
     if (baro_on) m.OnBaro(baro);
     if (mag_on) m.OnMag(mag);
   }
 };
+
+msgs::VisionFrameReport Frame(msgs::TimeNs t, bool repeated, bool processed, int features, double mean_dn = 100.0) {
+  msgs::VisionFrameReport f;
+  f.t = t;
+  f.repeated = repeated;
+  f.processed = processed;
+  f.features = features;
+  f.mean_dn = mean_dn;
+  f.contrast_dn = 40.0;
+  return f;
+}
 
 nav::NavHealthInputs Aided(msgs::TimeNs t, bool flying = true) {
   nav::NavHealthInputs in;
@@ -297,7 +312,7 @@ TEST_CASE("Nav health: a frozen camera and a blind one", "[integrity]") {
   nav::NavHealthMonitor m(p);
   msgs::TimeNs t = 0;
   auto frame = [&](bool repeated, bool processed, int features) {
-    m.OnFrame(repeated, processed, features);
+    m.OnFrame(Frame(t, repeated, processed, features));
     m.Update(Aided(t));
     t += kStepNs;
     return m.status().checks;
@@ -313,7 +328,7 @@ TEST_CASE("Nav health: a frozen camera and a blind one", "[integrity]") {
   CHECK(frame(false, true, 50) == 0u);
   // On the ground none of it counts.
   m.Update(Aided(t, false));
-  for (int k = 0; k < 5; ++k) m.OnFrame(true, false, 0);
+  for (int k = 0; k < 5; ++k) m.OnFrame(Frame(t, true, false, 0));
   m.Update(Aided(t, false));
   CHECK((m.status().checks & msgs::kCheckCameraFrozen) == 0u);
 }
@@ -347,4 +362,73 @@ TEST_CASE("Nav health: the odometry and the magnetometer refused again and again
   CHECK(odo.status().checks == msgs::kCheckOdometryInconsistent);
   CHECK(odo.status().reason == "odometry inconsistent");
   CHECK(mag.status().checks == msgs::kCheckMagInconsistent);
+}
+
+TEST_CASE("Nav health: a silent camera, and one too dark or too bright", "[integrity]") {
+  nav::NavHealthParams p;  // silent after 1 s; 10 frames under 20 or over 235 grey levels
+  nav::NavHealthMonitor m(p);
+  msgs::TimeNs t = 0;
+  for (int k = 0; k < 50; ++k, t += 100'000'000) {  // 10 Hz, 5 s
+    m.OnFrame(Frame(t, false, true, 300));
+    m.Update(Aided(t));
+    REQUIRE(m.status().checks == 0u);
+  }
+  // The frames stop: 0.9 s later nothing, 1.1 s later silent.
+  m.Update(Aided(t + 800'000'000));
+  CHECK(m.status().checks == 0u);
+  m.Update(Aided(t + 1'000'000'000));
+  CHECK(m.status().checks == msgs::kCheckCameraSilent);
+  t += 1'000'000'000;
+  auto frames = [&](double mean, int n) {
+    for (int k = 0; k < n; ++k, t += 100'000'000) {
+      m.OnFrame(Frame(t, false, true, 300, mean));
+      m.Update(Aided(t));
+    }
+    return m.status().checks;
+  };
+  CHECK(frames(100.0, 1) == 0u);  // back: not silent
+  CHECK(frames(10.0, 9) == 0u);   // nine dark frames: not yet
+  CHECK(frames(10.0, 1) == msgs::kCheckCameraExposure);
+  CHECK(frames(120.0, 1) == 0u);
+  CHECK(frames(250.0, 10) == msgs::kCheckCameraExposure);  // blinded
+  CHECK(frames(25.0, 1) == 0u);                            // dim, but seeing
+}
+
+TEST_CASE("Nav health: a gyro far noisier than a working one; a working one with motion is not", "[integrity]") {
+  nav::NavHealthParams p;  // 0.02 rad/s a sample
+  auto fly = [&](double gyro_sigma, double accel_sigma) {
+    nav::NavHealthMonitor m(p);
+    Rng rng(3);
+    msgs::ImuSample imu;
+    for (int k = 0; k < 3000; ++k) {  // 3 s at 1 kHz, turning briskly
+      const double s = 1e-3 * k;
+      imu.t_sample = static_cast<msgs::TimeNs>(k) * 1'000'000;
+      imu.w_WB_B = Eigen::Vector3d(0.8 * std::sin(3.0 * s), 0.5 * std::cos(2.0 * s), 0.3 * s);
+      imu.specific_force_B = Eigen::Vector3d(2.0 * std::sin(s), 1.0, 9.81 + std::cos(4.0 * s));
+      for (int i = 0; i < 3; ++i) {
+        imu.w_WB_B[i] += gyro_sigma * rng.Normal();
+        imu.specific_force_B[i] += accel_sigma * rng.Normal();
+      }
+      m.OnImu(imu);
+      if (k % 10 == 0) m.Update(Aided(imu.t_sample));
+    }
+    return m.status().checks & (msgs::kCheckGyroNoisy | msgs::kCheckAccelNoisy);
+  };
+  CHECK(fly(0.003, 0.09) == 0u);  // the datasheet's noise, per sample
+  CHECK(fly(0.1, 0.09) == msgs::kCheckGyroNoisy);
+  CHECK(fly(0.003, 2.0) == msgs::kCheckAccelNoisy);
+}
+
+TEST_CASE("Nav health: one magnetometer axis stuck is a stuck magnetometer", "[integrity]") {
+  nav::NavHealthMonitor m({});
+  msgs::MagSample mag;
+  msgs::TimeNs t = 0;
+  for (int k = 0; k < 60; ++k, t += kStepNs) {
+    mag.t_sample = t;
+    mag.field_B = Eigen::Vector3d(2e-5 + 1e-9 * k, 3e-7 * (k % 9), -4.5e-5 + 1e-9 * (k % 4));
+    mag.field_B.y() = 1e-6;  // y frozen, x and z alive
+    m.OnMag(mag);
+    m.Update(Aided(t));
+  }
+  CHECK(m.status().checks == msgs::kCheckMagStuck);
 }
