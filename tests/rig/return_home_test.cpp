@@ -180,8 +180,9 @@ TEST_CASE("return_home_autzen_dark: lost without the camera, it lands short inst
   CHECK(r.outcome == "landed");
   CHECK(r.ending.kind == "short");
   CHECK(r.ending.reason == "lost");
-  // Lost within lost_after_s (90 s) of the last frame (128 s); degraded 10 s after it.
-  CHECK(health.at("first_degraded_at_s").get<double>() == Approx(138.0).margin(0.5));
+  // Lost within lost_after_s (90 s) of the last frame (127.9 s); degraded 1 s after it
+  // (camera_silent_after_s: the camera said nothing more).
+  CHECK(health.at("first_degraded_at_s").get<double>() == Approx(128.9).margin(0.1));
   CHECK(health.at("first_lost_at_s").get<double>() <= 128.0 + 90.0);
   // It decides 30 s after (reacquire_s) and lands within the bound of docs/failsafes.md.
   CHECK(r.ending.decided_at_s == Approx(health.at("first_lost_at_s").get<double>() + 30.0).margin(0.1));
