@@ -18,14 +18,15 @@ endfunction()
 
 # boomerang_test(NAME SOURCES ... LINKS ...): a Catch2 executable, its cases discovered by
 # CTest. A case that prints the marker of tests/support/skip.h (it ran nothing: no data
-# pack, no golden for this backend) counts as skipped, not passed.
+# pack, no golden for this backend) counts as skipped, not passed. `--warn NoTests`: a
+# CTest entry that matches no case (a name CMake split at a ';') fails instead of passing.
 function(boomerang_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LINKS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   boomerang_target_defaults(${name})
   target_link_libraries(${name} PRIVATE boomerang_catch_main ${ARG_LINKS})
   target_compile_definitions(${name} PRIVATE BOOMERANG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} EXTRA_ARGS --warn NoTests
                        PROPERTIES LABELS "${ARG_LABELS}" SKIP_REGULAR_EXPRESSION "BOOMERANG_SKIPPED: ")
 endfunction()
 

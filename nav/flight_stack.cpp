@@ -49,7 +49,7 @@ const msgs::VisionFrameReport* FlightStack::FinishFrame() {
   if (!vision_) return nullptr;
   vision_->Apply(estimator_);
   const msgs::VisionFrameReport& frame = vision_->last_frame();
-  health_.OnFrame(frame);
+  health_.OnFrame(frame, estimate_.p_WB.z());
   if (vision_->fixes_gated() != fixes_gated_seen_) {
     fixes_gated_seen_ = vision_->fixes_gated();
     health_.OnMapFixNis(vision_->last_fix_nis());

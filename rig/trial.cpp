@@ -368,6 +368,9 @@ struct Trial::Impl {
     r.matches = o.matches;
     r.inliers = o.inliers;
     r.reason = o.reason;
+    r.mean_dn = o.mean_dn;
+    r.contrast_dn = o.contrast_dn;
+    r.fix_scale = o.fix_scale;
     const msgs::NavTelemetry nav = stack.Telemetry();
     const Eigen::Vector2d est_home = nav.estimate.p_WB.head<2>() - nav.home_W;
     r.error_m = (est_home - (tr.p_WB - home_W).head<2>()).norm();

@@ -14,7 +14,9 @@ struct VisionLogRow {
   int features = 0;
   bool localised = false, fix_accepted = false, fix_fused = false, odometry = false;
   int matches = 0, inliers = 0;
-  double error_m = 0.0;  // horizontal nav error in the home frame after the frame
+  double error_m = 0.0;                     // horizontal nav error in the home frame after the frame
+  double mean_dn = 0.0, contrast_dn = 0.0;  // the frame's brightness and contrast, grey levels
+  double fix_scale = 0.0;                   // the map alignment's scale (0: none)
   std::string reason;
 };
 

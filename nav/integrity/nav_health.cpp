@@ -34,7 +34,8 @@ bool SilentSince(msgs::TimeNs last, msgs::TimeNs now, double bound_s) {
 NavHealthMonitor::NavHealthMonitor(const NavHealthParams& params)
     : params_((ValidateParams("nav.health", params), params)),
       baro_stuck_(params.stuck_samples),
-      nis_(static_cast<std::size_t>(params_.nis_window), 0.0) {
+      nis_(static_cast<std::size_t>(params_.nis_window), 0.0),
+      scale_errors_(static_cast<std::size_t>(params_.scale_window), 0.0) {
   imu_stuck_.fill(StuckDetector<1>(params.stuck_samples));
   mag_stuck_.fill(StuckDetector<1>(params.stuck_samples));
 }
@@ -92,16 +93,41 @@ void NavHealthMonitor::OnMapFixNis(double nis) {
   nis_count_ = std::min(nis_count_ + 1, nis_.size());
 }
 
-void NavHealthMonitor::OnFrame(const msgs::VisionFrameReport& frame) {
+void NavHealthMonitor::OnFrame(const msgs::VisionFrameReport& frame, double height_m) {
   last_frame_t_ = frame.t;
   if (!flying_) {
     frozen_run_ = blind_run_ = exposure_run_ = 0;
     return;
   }
   frozen_run_ = frame.repeated ? frozen_run_ + 1 : 0;
-  if (frame.processed) blind_run_ = frame.features < params_.blind_features ? blind_run_ + 1 : 0;
-  const bool exposed_wrong = frame.mean_dn < params_.dark_mean_dn || frame.mean_dn > params_.bright_mean_dn;
+  const bool high_enough = height_m >= params_.camera_min_height_m;
+  if (frame.processed && high_enough) {
+    blind_run_ = frame.features < params_.blind_features ? blind_run_ + 1 : 0;
+  }
+  if (high_enough && frame.fix_scale > 0.0) {
+    const double e = frame.fix_scale - 1.0;
+    if (scale_count_ == scale_errors_.size()) scale_error_sum_ -= scale_errors_[scale_next_];
+    scale_errors_[scale_next_] = e;
+    scale_error_sum_ += e;
+    scale_next_ = (scale_next_ + 1) % scale_errors_.size();
+    scale_count_ = std::min(scale_count_ + 1, scale_errors_.size());
+  }
+  const bool dark_for_the_flight = reference_dn_ > 0.0 && frame.mean_dn < params_.dark_fraction * reference_dn_;
+  const bool exposed_wrong =
+      frame.mean_dn < params_.dark_mean_dn || frame.mean_dn > params_.bright_mean_dn || dark_for_the_flight;
   exposure_run_ = exposed_wrong ? exposure_run_ + 1 : 0;
+  if (!exposed_wrong) {
+    // The reference follows the ground's brightness, never a failing camera's.
+    const double dt = reference_t_ < 0 ? 0.0 : msgs::ToSeconds(frame.t - reference_t_);
+    reference_t_ = frame.t;
+    reference_dn_ = reference_dn_ < 0.0 ? frame.mean_dn
+                                        : reference_dn_ - std::expm1(-dt / params_.exposure_reference_s) *
+                                                              (frame.mean_dn - reference_dn_);
+  }
+}
+
+double NavHealthMonitor::scale_error_mean() const {
+  return scale_count_ == 0 ? 0.0 : scale_error_sum_ / static_cast<double>(scale_count_);
 }
 
 double NavHealthMonitor::map_fix_nis_mean() const {
@@ -186,6 +212,10 @@ bool NavHealthMonitor::Update(const NavHealthInputs& in) {
   if (in.flying && ImuNoise(1) > params_.gyro_noise_bound_radps) failed |= msgs::kCheckGyroNoisy;
   if (in.flying && ImuNoise(0) > params_.accel_noise_bound_mps2) failed |= msgs::kCheckAccelNoisy;
   if (blind_run_ >= params_.blind_frames) failed |= msgs::kCheckCameraBlind;
+  if (static_cast<int>(scale_count_) >= params_.scale_window &&
+      std::abs(scale_error_mean()) > params_.scale_error_bound) {
+    failed |= msgs::kCheckHeightScale;
+  }
   if (in.motor_failing) failed |= msgs::kCheckMotor;
   status_.checks = failed;
 
@@ -209,6 +239,10 @@ std::string NavHealthMonitor::Reason(std::uint32_t failed, const NavHealthInputs
   }
   if (failed & msgs::kCheckUnaided) Add(&reasons, "no horizontal aiding for " + Seconds(in.t - last_aid_t_));
   if (failed & msgs::kCheckUnfixed) Add(&reasons, "no position fix for " + Seconds(in.t - last_position_t_));
+  if (failed & msgs::kCheckHeightScale) {
+    std::snprintf(text, sizeof text, "height disagrees with the camera (map scale %.3f)", 1.0 + scale_error_mean());
+    Add(&reasons, text);
+  }
   if (failed & msgs::kCheckNisInconsistent) {
     std::snprintf(text, sizeof text, "map fixes inconsistent (mean NIS %.1f > %.1f)", map_fix_nis_mean(),
                   params_.nis_mean_bound);
@@ -216,7 +250,7 @@ std::string NavHealthMonitor::Reason(std::uint32_t failed, const NavHealthInputs
   }
   // The sensor checks by name.
   const std::uint32_t named = failed & ~(msgs::kCheckSigmaLost | msgs::kCheckSigmaDegraded | msgs::kCheckUnaided |
-                                         msgs::kCheckUnfixed | msgs::kCheckNisInconsistent);
+                                         msgs::kCheckUnfixed | msgs::kCheckNisInconsistent | msgs::kCheckHeightScale);
   if (named != 0) Add(&reasons, msgs::NavCheckNames(named));
   return reasons;
 }

@@ -55,8 +55,9 @@ class NavHealthMonitor {
   // Each map fix offered to the filter: its NIS (2 dof), refused ones included.
   void OnMapFixNis(double nis);
   // Each camera frame: what the vision made of it (its time, bit for bit the previous
-  // one, whether the front end looked at it and the features it found, its brightness).
-  void OnFrame(const msgs::VisionFrameReport& frame);
+  // one, whether the front end looked at it and the features it found, its brightness,
+  // the map alignment's scale), and the estimated height above take-off it was taken at.
+  void OnFrame(const msgs::VisionFrameReport& frame, double height_m);
 
   // Judges the status; true when the state changed (status().reason then says why; it
   // is the reason as of the change).
@@ -64,6 +65,8 @@ class NavHealthMonitor {
   const msgs::NavHealth& status() const { return status_; }
   // The mean NIS of the window's map fixes (0 before any).
   double map_fix_nis_mean() const;
+  // The mean of the window's alignment scales less 1 (0 before any).
+  double scale_error_mean() const;
 
  private:
   std::string Reason(std::uint32_t failed, const NavHealthInputs& in) const;
@@ -93,6 +96,14 @@ class NavHealthMonitor {
   double mag_strength_ = 0.0;  // the latest sample's
   int frozen_run_ = 0, blind_run_ = 0, exposure_run_ = 0;
   msgs::TimeNs last_frame_t_ = -1;
+  // The flight's reference brightness (a running mean of the well-exposed frames; < 0
+  // before the first in flight).
+  double reference_dn_ = -1.0;
+  msgs::TimeNs reference_t_ = -1;
+  // A ring of the last scale_window alignment scales, less 1.
+  std::vector<double> scale_errors_;
+  std::size_t scale_next_ = 0, scale_count_ = 0;
+  double scale_error_sum_ = 0.0;
   // The IMU's noise: per axis (accelerometer, then gyro) the last two samples and the
   // running mean of the squared second difference (6 sigma^2 for white noise).
   std::array<double, 6> imu_prev_{}, imu_prev2_{}, imu_d2_{};

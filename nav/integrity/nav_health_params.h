@@ -45,17 +45,31 @@ struct NavHealthParams {
   double mag_strength_tolerance = 0.25;
   // Camera frames in flight: this many in a row bit for bit the same (frozen), or this
   // many of those the front end looked at in a row with fewer than blind_features
-  // features (dark, overexposed, fogged, or ground without texture).
+  // features (dark, overexposed, fogged, or ground without texture). Blindness is judged
+  // only at an estimated height of camera_min_height_m or more: lower, the orthophoto's
+  // texture is too coarse for features (a healthy landing's last 6 m has almost none).
   int frozen_frames = 3;
   int blind_frames = 20;
   int blind_features = 10;
+  double camera_min_height_m = 10.0;
   // In flight with frames seen before, none for this long: the camera is silent, s.
   double camera_silent_after_s = 1.0;
   // This many frames in a row darker or brighter than these means (grey levels 0-255):
   // a lens covered, a sensor that stopped exposing, or one blinded.
+  // A frame darker than dark_fraction of the flight's reference brightness (the mean of
+  // the frames judged well exposed, time constant exposure_reference_s) is dark too: a
+  // gain or a lens gone wrong suddenly, where the ground's brightness changes slowly.
   int exposure_frames = 10;
   double dark_mean_dn = 20.0;
   double bright_mean_dn = 235.0;
+  double dark_fraction = 0.4;
+  double exposure_reference_s = 30.0;
+  // The map fixes' scale (the true height over the one the features were projected with)
+  // averaged over the last scale_window alignments at camera_min_height_m or more: off 1
+  // by more than scale_error_bound, the height is wrong (a barometer drifting, biased or
+  // scaled; a healthy flight's scatter is 0.002 a fix).
+  int scale_window = 10;
+  double scale_error_bound = 0.03;
   // The IMU's white noise in flight, estimated from each axis's second differences over
   // 1 s (the motion's own contribution at 1 kHz is a fraction of a milli-unit; the
   // estimates restart on the ground, where a touchdown's shock is no noise): past these
@@ -82,10 +96,15 @@ struct NavHealthParams {
     a->Visit("frozen_frames", frozen_frames, "", Range::Between(2, 100000));
     a->Visit("blind_frames", blind_frames, "", Range::Between(1, 100000));
     a->Visit("blind_features", blind_features, "", Range::Between(0, 100000));
+    a->Visit("camera_min_height_m", camera_min_height_m, "m", Range::Between(0, 10000));
     a->Visit("camera_silent_after_s", camera_silent_after_s, "s", Range::Positive());
     a->Visit("exposure_frames", exposure_frames, "", Range::Between(1, 100000));
     a->Visit("dark_mean_dn", dark_mean_dn, "DN", Range::Between(0, 255));
     a->Visit("bright_mean_dn", bright_mean_dn, "DN", Range::Between(0, 255));
+    a->Visit("dark_fraction", dark_fraction, "", Range::Between(0, 1));
+    a->Visit("exposure_reference_s", exposure_reference_s, "s", Range::Positive());
+    a->Visit("scale_window", scale_window, "", Range::Between(1, 1000));
+    a->Visit("scale_error_bound", scale_error_bound, "", Range::Above(0, 1));
     a->Visit("gyro_noise_bound_radps", gyro_noise_bound_radps, "rad/s", Range::Positive());
     a->Visit("accel_noise_bound_mps2", accel_noise_bound_mps2, "m/s^2", Range::Positive());
   }

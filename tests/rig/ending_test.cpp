@@ -31,7 +31,7 @@ TEST_CASE("Ending: landing 'home' far from home is a fly-away", "[rig][ending]")
   CHECK(e.reason.empty());
 }
 
-TEST_CASE("Ending: a fall nothing chose is a crash, not a fly-away; one after a failsafe's decision stays short",
+TEST_CASE("Ending: a fall nothing chose is a crash, not a fly-away, one after a failsafe's decision stays short",
           "[rig][ending]") {
   const Eigen::Vector2d home(0, 0);
   CHECK(ClassifyEnding(Eigen::Vector2d(400, 0), home, 5.0, {}, true).kind == "crashed");

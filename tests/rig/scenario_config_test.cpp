@@ -112,7 +112,7 @@ TEST_CASE("Sensor noise and bias scales multiply every noise and every bias figu
   CHECK_THAT(ErrorOf(kHover, {"sensors.noise_scale=-1"}), Catch::Contains("sensors.noise_scale"));
 }
 
-TEST_CASE("The jammer's switch-on distance is measured from home; the trials section is skipped", "[scenario]") {
+TEST_CASE("The jammer's switch-on distance is measured from home, the trials section is skipped", "[scenario]") {
   const auto s = LoadScenario(kHover, {"home.position_m=[12, -3]", "jammer.switch_on_distance_m=40",
                                        "trials={vary: {wind_speed_mps: {range: [0, 1]}}}"});
   CHECK(s.jammer.switch_on_distance_m == 40.0);
@@ -121,7 +121,7 @@ TEST_CASE("The jammer's switch-on distance is measured from home; the trials sec
              Catch::Contains("camera.calibration_error.principal_point_px"));
 }
 
-TEST_CASE("Faults: a list of checked mappings; the blackout is the camera's off fault", "[scenario]") {
+TEST_CASE("Faults: a list of checked mappings, the blackout is the camera's off fault", "[scenario]") {
   const auto s = LoadScenario(kHover, {"faults=[{component: gyro, type: bias, start_s: 10, severity: 0.5, axis: z}, "
                                        "{component: motor, type: thrust_loss, motor: 3, thrust_loss: 0.2, "
                                        "duration_s: 4, name: weak rear}]"});
@@ -136,12 +136,17 @@ TEST_CASE("Faults: a list of checked mappings; the blackout is the camera's off 
   CHECK(s.faults[1].name == "weak rear");
   CHECK_FALSE(s.faults[0].sigma.has_value());
 
-  const auto dark = LoadScenario(std::string(BOOMERANG_SOURCE_DIR) + "/data/scenarios/return_home_autzen_dark.yaml");
-  REQUIRE(dark.faults.size() == 1);
-  CHECK(dark.faults[0].component == boomerang::rig::FaultComponent::kCamera);
-  CHECK(dark.faults[0].type == boomerang::rig::FaultType::kOff);
-  CHECK(dark.faults[0].start_s == dark.camera.blackout.start_s);
-  CHECK(dark.faults[0].duration_s == dark.camera.blackout.duration_s);
+  // camera.blackout is one more camera off fault, after the list's own.
+  const std::string autzen = std::string(BOOMERANG_SOURCE_DIR) + "/data/scenarios/return_home_autzen.yaml";
+  const auto dark = LoadScenario(autzen, {"faults=[{component: baro, type: noise, start_s: 5}]",
+                                          "camera.blackout.start_s=128", "camera.blackout.duration_s=5"});
+  REQUIRE(dark.faults.size() == 2);
+  CHECK(dark.faults[0].component == boomerang::rig::FaultComponent::kBaro);
+  CHECK(dark.faults[1].component == boomerang::rig::FaultComponent::kCamera);
+  CHECK(dark.faults[1].type == boomerang::rig::FaultType::kOff);
+  CHECK(dark.faults[1].start_s == 128.0);
+  CHECK(dark.faults[1].duration_s == 5.0);
+  CHECK(LoadScenario(autzen).faults.empty());  // no blackout (duration 0), no fault
 }
 
 TEST_CASE("Faults: each wrong fault names its item and key", "[scenario]") {

@@ -25,7 +25,7 @@ std::string CsvOf(const rig::TrialResult& r) {
 }
 }  // namespace
 
-TEST_CASE("Same scenario and seed give the same hash and bytes; another seed differs", "[trial][determinism]") {
+TEST_CASE("Same scenario and seed give the same hash and bytes, another seed differs", "[trial][determinism]") {
   const auto s = rig::LoadScenario(ScenarioPath("hover"), {"duration_s=15"});
   const auto a = rig::Trial(s, 7).Run();
   const auto b = rig::Trial(s, 7).Run();

@@ -136,7 +136,7 @@ TEST_CASE("The shipped compute profiles: jetson_tx2 is the measured pc times fiv
   CHECK(s.timing.compute.detect_per_mpix_s == tx2.detect_per_mpix_s);
 }
 
-TEST_CASE("A frame that arrives while the companion is busy is dropped; a result is fused when it ends",
+TEST_CASE("A frame that arrives while the companion is busy is dropped, a result is fused when it ends",
           "[two_computers][compute]") {
   // A companion 40 times slower than the TX2: about 0.9 s a localising frame at 10 Hz.
   const rig::Scenario s = rig::LoadScenario(SourcePath("data/scenarios/return_home_generated.yaml"),

@@ -51,7 +51,8 @@ enum NavCheck : std::uint32_t {
   kCheckCameraExposure = 1u << 22,        // frames too dark or too bright, one after another
   kCheckGyroNoisy = 1u << 23,             // the gyro far noisier than any working one
   kCheckAccelNoisy = 1u << 24,            // ... the accelerometer
-  kCheckCount = 25,
+  kCheckHeightScale = 1u << 25,           // the map's scale says the height is wrong
+  kCheckCount = 26,
 };
 // "IMU stuck", "barometer silent", ...: the name of one check bit.
 const char* NavCheckName(std::uint32_t bit);
@@ -99,6 +100,9 @@ struct VisionFrameReport {
   bool repeated = false;          // bit for bit the previous frame (of a textured image): frozen
   double mean_dn = 0.0;           // its brightness, grey levels 0-255 (a sparse grid)
   double contrast_dn = 0.0;       // ... and its contrast (their standard deviation)
+  // The map alignment's scale when it had the inliers of a fix (whatever its scale): the
+  // ratio of the true height to the one the features were projected with. 0: none.
+  double fix_scale = 0.0;
 };
 
 // Counters of what the error-state filter did with its inputs.

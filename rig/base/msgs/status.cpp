@@ -68,6 +68,8 @@ const char* NavCheckName(std::uint32_t bit) {
       return "gyro noisy";
     case kCheckAccelNoisy:
       return "accelerometer noisy";
+    case kCheckHeightScale:
+      return "height disagrees with the camera";
     default:
       return "?";
   }

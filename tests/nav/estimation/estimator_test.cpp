@@ -63,7 +63,7 @@ EstimatorParams TestParams(const SensorSimParams& sp) {
   return p;
 }
 
-TEST_CASE("Estimator initialises at rest and tracks a climb; z is height above take-off", "[estimator]") {
+TEST_CASE("Estimator initialises at rest and tracks a climb, z is height above take-off", "[estimator]") {
   SensorSimParams sp;
   sp.mag_declination_rad = 15.0 * kDeg;
   sp.mag_inclination_rad = 67.0 * kDeg;

@@ -100,7 +100,7 @@ double MaxPower(const msgs::MotorCommand& m) { return *std::max_element(m.power.
 }  // namespace
 
 TEST_CASE(
-    "FlightController: disarmed zero power; armed it flies the command on its own estimate; the link lost, it "
+    "FlightController: disarmed zero power, armed it flies the command on its own estimate, the link lost, it "
     "holds, descends and lands",
     "[fc][flight_controller]") {
   const double yaw = 30 * kDeg;

@@ -49,7 +49,7 @@ TEST_CASE("Motor monitor: one motor asked for 30 % more, steadily, is failing", 
   CHECK(seen.first == Approx(5.71).margin(0.02));
 }
 
-TEST_CASE("Motor monitor: 10 % more is within a healthy quad's spread; on the ground nothing counts", "[integrity]") {
+TEST_CASE("Motor monitor: 10 % more is within a healthy quad's spread, on the ground nothing counts", "[integrity]") {
   nav::MotorMonitor mild({});
   CHECK(Fly(mild, 20.0, [](double) { return std::array<double, 4>{0.5, 0.55, 0.5, 0.5}; }).first < 0);
   nav::MotorMonitor ground({});

@@ -182,6 +182,8 @@ msgs::VisionFrameReport Frame(msgs::TimeNs t, bool repeated, bool processed, int
   f.contrast_dn = 40.0;
   return f;
 }
+// Frames are taken well above the height the camera's checks start at unless told.
+constexpr double kHigh = 50.0;
 
 nav::NavHealthInputs Aided(msgs::TimeNs t, bool flying = true) {
   nav::NavHealthInputs in;
@@ -260,7 +262,7 @@ TEST_CASE("Nav health: bias estimates past their bounds", "[integrity]") {
   CHECK(m.status().checks == msgs::kCheckAccelBias);
 }
 
-TEST_CASE("Nav health: a sensor the filter keeps refusing; a rare refusal is not one", "[integrity]") {
+TEST_CASE("Nav health: a sensor the filter keeps refusing, a rare refusal is not one", "[integrity]") {
   nav::NavHealthParams p;  // more than 1 refusal a second over a 10 s window
   nav::NavHealthMonitor rare(p), often(p);
   bool rare_tripped = false;
@@ -277,8 +279,9 @@ TEST_CASE("Nav health: a sensor the filter keeps refusing; a rare refusal is not
     if (often_tripped_s < 0 && (often.status().checks & msgs::kCheckBaroInconsistent)) often_tripped_s = 0.01 * k;
   }
   CHECK_FALSE(rare_tripped);
-  // 5/s into a 10 s window: the rate passes 1/s after 10 ln(5/4) = 2.2 s.
-  CHECK(often_tripped_s == Approx(12.2).margin(0.2));
+  // 5/s into a 10 s window from the first refusal at 10.2 s: the mean rate passes 1/s
+  // 10 ln(5/4) = 2.23 s later; each refusal's step lifts it over at the one of 12.4 s.
+  CHECK(often_tripped_s == Approx(12.4).margin(0.05));
 }
 
 TEST_CASE("Nav health: the field's strength against its strength at rest", "[integrity]") {
@@ -312,7 +315,7 @@ TEST_CASE("Nav health: a frozen camera and a blind one", "[integrity]") {
   nav::NavHealthMonitor m(p);
   msgs::TimeNs t = 0;
   auto frame = [&](bool repeated, bool processed, int features) {
-    m.OnFrame(Frame(t, repeated, processed, features));
+    m.OnFrame(Frame(t, repeated, processed, features), kHigh);
     m.Update(Aided(t));
     t += kStepNs;
     return m.status().checks;
@@ -328,9 +331,89 @@ TEST_CASE("Nav health: a frozen camera and a blind one", "[integrity]") {
   CHECK(frame(false, true, 50) == 0u);
   // On the ground none of it counts.
   m.Update(Aided(t, false));
-  for (int k = 0; k < 5; ++k) m.OnFrame(Frame(t, true, false, 0));
+  for (int k = 0; k < 5; ++k) m.OnFrame(Frame(t, true, false, 0), kHigh);
   m.Update(Aided(t, false));
   CHECK((m.status().checks & msgs::kCheckCameraFrozen) == 0u);
+}
+
+TEST_CASE("Nav health: blindness is judged only where the ground has texture to see", "[integrity]") {
+  nav::NavHealthParams p;  // 20 frames under 10 features, at 10 m or more
+  nav::NavHealthMonitor m(p);
+  msgs::TimeNs t = 0;
+  auto frames = [&](double height_m, int n) {
+    for (int k = 0; k < n; ++k, t += kStepNs) {
+      m.OnFrame(Frame(t, false, true, 3), height_m);
+      m.Update(Aided(t));
+    }
+    return m.status().checks & msgs::kCheckCameraBlind;
+  };
+  CHECK(frames(6.0, 100) == 0u);  // a landing's last metres: no features, no verdict
+  CHECK(frames(12.0, 19) == 0u);
+  CHECK(frames(12.0, 1) == msgs::kCheckCameraBlind);
+}
+
+TEST_CASE("Nav health: a camera suddenly far darker than the ground it has been seeing", "[integrity]") {
+  nav::NavHealthParams p;  // 10 frames under 0.4 of the reference (30 s); absolute bound 20
+  msgs::TimeNs t = 0;
+  nav::NavHealthMonitor m(p);
+  auto frames = [&](double mean, int n) {
+    for (int k = 0; k < n; ++k, t += 100'000'000) {
+      m.OnFrame(Frame(t, false, true, 300, mean), kHigh);
+      m.Update(Aided(t));
+    }
+    return m.status().checks & msgs::kCheckCameraExposure;
+  };
+  CHECK(frames(160.0, 300) == 0u);  // 30 s over bright ground
+  CHECK(frames(35.0, 9) == 0u);     // a gain of 0.2: above the absolute bound
+  CHECK(frames(35.0, 1) == msgs::kCheckCameraExposure);
+  CHECK(frames(35.0, 600) == msgs::kCheckCameraExposure);  // the reference waits for good frames
+  CHECK(frames(160.0, 1) == 0u);
+  // Ground that darkens over a minute (a field, then a forest) is no fault: the reference follows.
+  double mean = 160.0;
+  for (int k = 0; k < 600; ++k) {
+    mean -= 0.2;  // to 40 grey levels in 60 s
+    REQUIRE(frames(mean, 1) == 0u);
+  }
+}
+
+TEST_CASE("Nav health: the map's scale says the height is wrong", "[integrity]") {
+  nav::NavHealthParams p;  // the mean of 10 scales off 1 by 0.03
+  nav::NavHealthMonitor m(p);
+  msgs::TimeNs t = 0;
+  auto fix = [&](double scale, double height_m) {
+    msgs::VisionFrameReport f = Frame(t, false, true, 300);
+    f.fix_scale = scale;
+    m.OnFrame(f, height_m);
+    m.Update(Aided(t));
+    t += kStepNs;
+    return m.status().checks & msgs::kCheckHeightScale;
+  };
+  Rng rng(5);
+  for (int k = 0; k < 200; ++k) REQUIRE(fix(1.0 + 0.002 * rng.Normal(), kHigh) == 0u);  // healthy scatter
+  for (int k = 0; k < 50; ++k) REQUIRE(fix(1.2, 5.0) == 0u);                            // too low to judge
+  CHECK(fix(0.0, kHigh) == 0u);                                                         // a frame without an alignment
+  for (int k = 0; k < 3; ++k) REQUIRE(fix(1.08, kHigh) == 0u);                          // the window's mean 1.024
+  CHECK(fix(1.08, kHigh) == msgs::kCheckHeightScale);                                   // ... 1.032
+  for (int k = 0; k < 10; ++k) fix(1.0, kHigh);
+  CHECK(fix(1.0, kHigh) == 0u);
+  for (int k = 0; k < 10; ++k) fix(0.96, kHigh);  // too low a height reads as a scale under 1
+  CHECK(fix(0.96, kHigh) == msgs::kCheckHeightScale);
+  // Until the window is full there is no verdict.
+  nav::NavHealthMonitor fresh(p);
+  fresh.Update(Aided(t));  // in flight
+  for (int k = 0; k < 9; ++k, t += kStepNs) {
+    msgs::VisionFrameReport f = Frame(t, false, true, 300);
+    f.fix_scale = 1.2;
+    fresh.OnFrame(f, kHigh);
+    fresh.Update(Aided(t));
+  }
+  CHECK((fresh.status().checks & msgs::kCheckHeightScale) == 0u);
+  msgs::VisionFrameReport f = Frame(t, false, true, 300);
+  f.fix_scale = 1.2;
+  fresh.OnFrame(f, kHigh);
+  fresh.Update(Aided(t));
+  CHECK(fresh.status().checks == msgs::kCheckHeightScale);
+  CHECK(fresh.status().reason == "height disagrees with the camera (map scale 1.200)");
 }
 
 TEST_CASE("Nav health: the motor monitor's verdict degrades it", "[integrity]") {
@@ -369,7 +452,7 @@ TEST_CASE("Nav health: a silent camera, and one too dark or too bright", "[integ
   nav::NavHealthMonitor m(p);
   msgs::TimeNs t = 0;
   for (int k = 0; k < 50; ++k, t += 100'000'000) {  // 10 Hz, 5 s
-    m.OnFrame(Frame(t, false, true, 300));
+    m.OnFrame(Frame(t, false, true, 300), kHigh);
     m.Update(Aided(t));
     REQUIRE(m.status().checks == 0u);
   }
@@ -381,7 +464,7 @@ TEST_CASE("Nav health: a silent camera, and one too dark or too bright", "[integ
   t += 1'000'000'000;
   auto frames = [&](double mean, int n) {
     for (int k = 0; k < n; ++k, t += 100'000'000) {
-      m.OnFrame(Frame(t, false, true, 300, mean));
+      m.OnFrame(Frame(t, false, true, 300, mean), kHigh);
       m.Update(Aided(t));
     }
     return m.status().checks;
@@ -391,10 +474,11 @@ TEST_CASE("Nav health: a silent camera, and one too dark or too bright", "[integ
   CHECK(frames(10.0, 1) == msgs::kCheckCameraExposure);
   CHECK(frames(120.0, 1) == 0u);
   CHECK(frames(250.0, 10) == msgs::kCheckCameraExposure);  // blinded
-  CHECK(frames(25.0, 1) == 0u);                            // dim, but seeing
+  CHECK(frames(120.0, 1) == 0u);
+  CHECK(frames(45.0, 10) == 0u);  // dim, but within the flight's range
 }
 
-TEST_CASE("Nav health: a gyro far noisier than a working one; a working one with motion is not", "[integrity]") {
+TEST_CASE("Nav health: a gyro far noisier than a working one, a working one with motion is not", "[integrity]") {
   nav::NavHealthParams p;  // 0.02 rad/s a sample
   auto fly = [&](double gyro_sigma, double accel_sigma) {
     nav::NavHealthMonitor m(p);

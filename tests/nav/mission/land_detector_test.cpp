@@ -39,7 +39,7 @@ TEST_CASE("Standing on the ground: contact, the cap ramps to zero, maybe landed 
   CHECK(steps_to_landed == 50);
 }
 
-TEST_CASE("Descending in the air is no ground contact; a slow height loop's lag is none without low thrust",
+TEST_CASE("Descending in the air is no ground contact, a slow height loop's lag is none without low thrust",
           "[mission][land_detector]") {
   nav::LandDetector d(nav::LandDetectorParams{});
   msgs::TimeNs t = 0;

@@ -74,7 +74,7 @@ TEST_CASE("Noisy points: within the issue's tolerances, and deterministic", "[na
   for (int i = 0; i < 5; ++i) CHECK(again.intrinsics.distortion[i] == r.intrinsics.distortion[i]);
 }
 
-TEST_CASE("Free k3 is estimated; fixed tangential holds p1 = p2 = 0", "[nav][vision][calibration]") {
+TEST_CASE("Free k3 is estimated, fixed tangential holds p1 = p2 = 0", "[nav][vision][calibration]") {
   const CameraIntrinsics cam = testing::TestCamera();
   const auto views = ProjectedViews(cam, 0.0);
   CalibrationParams p;

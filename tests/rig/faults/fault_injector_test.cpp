@@ -33,7 +33,7 @@ msgs::ImuSample Imu(msgs::TimeNs t) {
 }
 }  // namespace
 
-TEST_CASE("Faults: severity scales each type's full-scale figure; a type's own key overrides it", "[faults]") {
+TEST_CASE("Faults: severity scales each type's full-scale figure, a type's own key overrides it", "[faults]") {
   FaultParams f = Fault(FaultComponent::kGyro, FaultType::kBias, 0.0, 0.5);
   CHECK(rig::FaultSize(f) == Approx(0.5 * rig::FullScale(FaultComponent::kGyro, FaultType::kBias)));
   CHECK(rig::FullScale(FaultComponent::kGyro, FaultType::kBias) == Approx(0.2));
@@ -95,7 +95,7 @@ TEST_CASE("Faults: a gyro bias on one axis acts from its start to its end, named
   CHECK(inj.records()[0].end_s == Approx(3.5));
 }
 
-TEST_CASE("Faults: stuck holds the first reading; drift grows; scale multiplies", "[faults]") {
+TEST_CASE("Faults: stuck holds the first reading, drift grows, scale multiplies", "[faults]") {
   FaultInjector stuck({Fault(FaultComponent::kAccel, FaultType::kStuck, 0.0)}, 1, {});
   stuck.Update(0);
   msgs::ImuSample first = Imu(10 * kMs);
@@ -165,7 +165,7 @@ TEST_CASE("Faults: intermittent drops about its probability, from its own stream
   CHECK(dropped(0.3, 1) != dropped(0.3, 2));
 }
 
-TEST_CASE("Faults: off silences a sensor; the RC's says the link is gone", "[faults]") {
+TEST_CASE("Faults: off silences a sensor, the RC's says the link is gone", "[faults]") {
   FaultInjector inj(
       {Fault(FaultComponent::kBaro, FaultType::kOff, 0.0), Fault(FaultComponent::kRc, FaultType::kOff, 0.0),
        Fault(FaultComponent::kCamera, FaultType::kOff, 0.0)},
