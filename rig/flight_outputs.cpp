@@ -23,10 +23,13 @@ nlohmann::json FaultsJson(const std::vector<FaultRecord>& faults) {
     j["start_s"] = f.start_s;
     j["started"] = f.started;
     j["end_s"] = f.end_s;
+    j["effective"] = f.effective_at_s >= 0.0;
+    j["effective_at_s"] = f.effective_at_s;
     j["detected"] = f.detected_at_s >= 0.0;
     j["detected_at_s"] = f.detected_at_s;
     if (f.detected_at_s >= 0.0) {
-      j["detection_delay_s"] = std::round(1e3 * (f.detected_at_s - f.start_s)) / 1e3;
+      // From when it first acted (a latent fault's wait is not the nav's).
+      j["detection_delay_s"] = std::round(1e3 * (f.detected_at_s - f.effective_at_s)) / 1e3;
       j["detected_by"] = f.detected_by;
     }
     list.push_back(j);

@@ -8,12 +8,15 @@ Markdown table: trials, detected (and how: the nav's health, a failsafe), the me
 maximum detection delay, success within the scenario's radius (summary.json's), the home
 error's median, and the outcomes and endings.
 
-A sign of trouble long after a fault began is seldom the fault's: the rig credits the
-nav's first new sign after the start to every fault already started (docs/faults.md), so
-a harmless fault at 60 s is "detected" by the GPS-less return's first fix gap at 200 s.
-The table counts a fault detected when the sign came within --window seconds (30 by
-default) and lists the later ones apart; "harmless" counts the faults not detected in
-the window whose trial still landed home. Uses only the standard library.
+A fault is judged from when it took effect (`effective_at_s`: it first changed what the
+nav got; a gyro's scale error waits for a turn, a GPS fault after the jam never acts),
+and the rig credits the nav's first new sign after that to every fault acting
+(docs/faults.md). A sign long after is seldom the fault's (a harmless fault is
+"detected" by the GPS-less return's first fix gap minutes later), so the table counts a
+fault detected when the sign came within --window seconds of its effect (30 by default)
+and lists the later ones apart; "latent" counts the faults that never acted, "harmless"
+those that acted, were not detected in the window, and whose trial still landed home.
+Uses only the standard library.
 """
 import json
 import statistics
@@ -47,13 +50,13 @@ def main(runs, window):
                 continue
             rows[kind].append(line)
     total = Counter()
-    print(f"| fault | trials | detected ≤ {window:g} s | later sign | harmless | missed | detection delay median / max, s | "
-          "home ≤ 5 m | home error median, m | outcomes | endings |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    print(f"| fault | trials | latent | detected ≤ {window:g} s | later sign | harmless | missed | "
+          "detection delay median / max, s | home ≤ 5 m | home error median, m | outcomes | endings |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for kind in sorted(rows):
         lines = rows[kind]
         n = len(lines)
-        detected, delays, harmless, started, late = 0, [], 0, 0, 0
+        detected, delays, harmless, started, late, latent = 0, [], 0, 0, 0, 0
         outcomes, endings = Counter(), Counter()
         errors = []
         success = 0
@@ -67,6 +70,9 @@ def main(runs, window):
             if not f.get("started", False):
                 continue
             started += 1
+            if not f.get("effective", True):
+                latent += 1
+                continue
             if f.get("detected") and f["detection_delay_s"] <= window:
                 detected += 1
                 delays.append(f["detection_delay_s"])
@@ -86,15 +92,16 @@ def main(runs, window):
         not_started = n - started
         trials = f"{n}" + (f" ({not_started} ended before it)" if not_started else "")
         total["late"] += late
-        missed = started - detected - harmless
+        total["latent"] += latent
+        missed = started - latent - detected - harmless
         total["missed"] += missed
-        print(f"| {kind} | {trials} | {detected}/{started} | {late} | {harmless} | {missed} | {fmt(median(delays))} / "
+        print(f"| {kind} | {trials} | {latent} | {detected}/{started - latent} | {late} | {harmless} | {missed} | {fmt(median(delays))} / "
               f"{fmt(max(delays) if delays else None)} | {success}/{n} | {fmt(median(errors), 2)} | "
               f"{', '.join(f'{k} {v}' for k, v in sorted(outcomes.items()))} | "
               f"{', '.join(f'{k} {v}' for k, v in sorted(endings.items()))} |")
     print()
     print(f"All: {total['trials']} trials, {total['started']} faults started, {total['detected']} detected within "
-          f"{window:g} s, {total['late']} with only a later sign, {total['harmless']} not detected but home (harmless), {total['missed']} missed (not detected, not home), {total['success']} home within the radius; endings: "
+          f"{window:g} s of acting, {total['latent']} never acted, {total['late']} with only a later sign, {total['harmless']} not detected but home (harmless), {total['missed']} missed (not detected, not home), {total['success']} home within the radius; endings: "
           + ", ".join(f"{k[7:]} {v}" for k, v in sorted(total.items()) if k.startswith("ending."))
           + "; outcomes: " + ", ".join(f"{k[8:]} {v}" for k, v in sorted(total.items()) if k.startswith("outcome.")))
 

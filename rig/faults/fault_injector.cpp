@@ -48,7 +48,9 @@ FaultInjector::FaultInjector(const std::vector<FaultParams>& faults, std::uint64
     Active a;
     a.p = p;
     if (a.p.name.empty()) a.p.name = DefaultFaultName(p.component, p.type, p.motor);
+    a.index = i;
     a.size = FaultSize(p);
+    a.noticeable = Noticeable(p.component);
     a.start = msgs::FromSeconds(p.start_s);
     a.end = std::isfinite(p.duration_s) ? a.start + msgs::FromSeconds(p.duration_s)
                                         : std::numeric_limits<msgs::TimeNs>::max();
@@ -102,6 +104,8 @@ void FaultInjector::Update(msgs::TimeNs t) {
       a.on = true;
       records_[i].started = true;
       events_.push_back({t, a.p.name, "start"});
+      // A motor or the link acts from its first instant.
+      if (a.p.component == FaultComponent::kMotor || a.p.component == FaultComponent::kLink) Acted(a, t);
     }
     if (a.on && t >= a.end) {
       a.on = false;
@@ -166,6 +170,16 @@ double FaultInjector::Additive(Active& a, double v, msgs::TimeNs t) {
 
 bool FaultInjector::Drops(Active& a) { return a.rng.Uniform01() < a.size; }
 
+void FaultInjector::Acted(const Active& a, msgs::TimeNs t) {
+  FaultRecord& r = records_[a.index];
+  if (r.effective_at_s < 0.0) r.effective_at_s = msgs::ToSeconds(t);
+}
+
+void FaultInjector::ActedIf(const Active& a, const Eigen::Vector3d& before, const Eigen::Vector3d& after,
+                            msgs::TimeNs t) {
+  if ((after - before).cwiseAbs().maxCoeff() > a.noticeable) Acted(a, t);
+}
+
 namespace {
 // Replaces the masked axes of v with those of held.
 void Hold(const Eigen::Vector3d& held, const Eigen::Vector3d& mask, Eigen::Vector3d* v) {
@@ -180,11 +194,16 @@ bool FaultInjector::Imu(msgs::ImuSample* m) {
     if (!a.on || !IsImu(a.p.component)) continue;
     const bool gyro = a.p.component == FaultComponent::kGyro;
     Eigen::Vector3d& v = gyro ? m->w_WB_B : m->specific_force_B;
+    const Eigen::Vector3d before = v;
     switch (a.p.type) {
       case FaultType::kOff:
+        Acted(a, m->t_sample);
         return false;  // one chip, one message: the IMU stops
       case FaultType::kIntermittent:
-        if (Drops(a)) return false;
+        if (Drops(a)) {
+          Acted(a, m->t_sample);
+          return false;
+        }
         break;
       case FaultType::kStuck:
         if (!a.held) {
@@ -195,13 +214,17 @@ bool FaultInjector::Imu(msgs::ImuSample* m) {
         break;
       case FaultType::kDelay: {
         const msgs::ImuSample* old = a.imu_delay.Push(*m);
-        if (!old) return false;
+        if (!old) {
+          Acted(a, m->t_sample);
+          return false;
+        }
         v = gyro ? old->w_WB_B : old->specific_force_B;  // old data, stamped as it arrives
         break;
       }
       default:
         Apply3(a, &v, m->t_sample);
     }
+    ActedIf(a, before, v, m->t_sample);
   }
   return true;
 }
@@ -209,11 +232,16 @@ bool FaultInjector::Imu(msgs::ImuSample* m) {
 bool FaultInjector::Mag(msgs::MagSample* m) {
   for (Active& a : faults_) {
     if (!a.on || a.p.component != FaultComponent::kMag) continue;
+    const Eigen::Vector3d before = m->field_B;
     switch (a.p.type) {
       case FaultType::kOff:
+        Acted(a, m->t_sample);
         return false;
       case FaultType::kIntermittent:
-        if (Drops(a)) return false;
+        if (Drops(a)) {
+          Acted(a, m->t_sample);
+          return false;
+        }
         break;
       case FaultType::kStuck:
         if (!a.held) {
@@ -224,13 +252,17 @@ bool FaultInjector::Mag(msgs::MagSample* m) {
         break;
       case FaultType::kDelay: {
         const msgs::MagSample* old = a.mag_delay.Push(*m);
-        if (!old) return false;
+        if (!old) {
+          Acted(a, m->t_sample);
+          return false;
+        }
         m->field_B = old->field_B;
         break;
       }
       default:
         Apply3(a, &m->field_B, m->t_sample);
     }
+    ActedIf(a, before, m->field_B, m->t_sample);
   }
   return true;
 }
@@ -238,11 +270,16 @@ bool FaultInjector::Mag(msgs::MagSample* m) {
 bool FaultInjector::Baro(msgs::BaroSample* m) {
   for (Active& a : faults_) {
     if (!a.on || a.p.component != FaultComponent::kBaro) continue;
+    const double before = static_cast<double>(m->pressure_pa);
     switch (a.p.type) {
       case FaultType::kOff:
+        Acted(a, m->t_sample);
         return false;
       case FaultType::kIntermittent:
-        if (Drops(a)) return false;
+        if (Drops(a)) {
+          Acted(a, m->t_sample);
+          return false;
+        }
         break;
       case FaultType::kStuck:
         if (!a.held) {
@@ -253,7 +290,10 @@ bool FaultInjector::Baro(msgs::BaroSample* m) {
         break;
       case FaultType::kDelay: {
         const msgs::BaroSample* old = a.baro_delay.Push(*m);
-        if (!old) return false;
+        if (!old) {
+          Acted(a, m->t_sample);
+          return false;
+        }
         m->pressure_pa = old->pressure_pa;
         break;
       }
@@ -263,6 +303,7 @@ bool FaultInjector::Baro(msgs::BaroSample* m) {
         m->pressure_pa = static_cast<std::uint32_t>(std::clamp(std::round(p), 0.0, 4294967295.0));
       }
     }
+    if (std::abs(static_cast<double>(m->pressure_pa) - before) > a.noticeable) Acted(a, m->t_sample);
   }
   return true;
 }
@@ -270,11 +311,16 @@ bool FaultInjector::Baro(msgs::BaroSample* m) {
 bool FaultInjector::Gps(msgs::GpsFix* m) {
   for (Active& a : faults_) {
     if (!a.on || a.p.component != FaultComponent::kGps) continue;
+    const msgs::GpsFix before = *m;
     switch (a.p.type) {
       case FaultType::kOff:
+        if (m->has_fix) Acted(a, m->t_sample);  // withholding a message without a fix changes nothing
         return false;
       case FaultType::kIntermittent:
-        if (Drops(a)) return false;
+        if (Drops(a)) {
+          if (m->has_fix) Acted(a, m->t_sample);
+          return false;
+        }
         break;
       case FaultType::kStuck:
         if (!a.held && m->has_fix) {
@@ -292,7 +338,10 @@ bool FaultInjector::Gps(msgs::GpsFix* m) {
         break;
       case FaultType::kDelay: {
         const msgs::GpsFix* old = a.gps_delay.Push(*m);
-        if (!old) return false;
+        if (!old) {
+          if (m->has_fix) Acted(a, m->t_sample);
+          return false;
+        }
         const msgs::TimeNs t = m->t_sample;
         *m = *old;
         m->t_sample = t;
@@ -301,6 +350,11 @@ bool FaultInjector::Gps(msgs::GpsFix* m) {
       default:
         if (m->has_fix) Apply3(a, &m->p_W, m->t_sample);
     }
+    if (m->has_fix != before.has_fix) {
+      Acted(a, m->t_sample);
+    } else if (m->has_fix) {
+      ActedIf(a, before.p_W, m->p_W, m->t_sample);
+    }
   }
   return true;
 }
@@ -308,6 +362,7 @@ bool FaultInjector::Gps(msgs::GpsFix* m) {
 bool FaultInjector::Rc(msgs::RcFrame* m) {
   for (Active& a : faults_) {
     if (!a.on || a.p.component != FaultComponent::kRc) continue;
+    const msgs::RcFrame before = *m;
     switch (a.p.type) {
       case FaultType::kOff:
         // The receiver's own failsafe output: it says the link is gone.
@@ -315,11 +370,17 @@ bool FaultInjector::Rc(msgs::RcFrame* m) {
         m->return_home_switch = false;
         break;
       case FaultType::kIntermittent:
-        if (Drops(a)) return false;
+        if (Drops(a)) {
+          Acted(a, m->t_sample);
+          return false;
+        }
         break;
       case FaultType::kDelay: {
         const msgs::RcFrame* old = a.rc_delay.Push(*m);
-        if (!old) return false;
+        if (!old) {
+          Acted(a, m->t_sample);
+          return false;
+        }
         const msgs::TimeNs t = m->t_sample;
         *m = *old;
         m->t_sample = t;
@@ -328,16 +389,21 @@ bool FaultInjector::Rc(msgs::RcFrame* m) {
       default:
         break;
     }
+    if (m->link_ok != before.link_ok || m->return_home_switch != before.return_home_switch) Acted(a, m->t_sample);
   }
   return true;
 }
 
-bool FaultInjector::CameraTakes(msgs::TimeNs) {
+bool FaultInjector::CameraTakes(msgs::TimeNs t) {
   bool takes = true;
   for (Active& a : faults_) {
     if (!a.on || a.p.component != FaultComponent::kCamera) continue;
-    if (a.p.type == FaultType::kOff) takes = false;
-    if (a.p.type == FaultType::kIntermittent && Drops(a)) takes = false;
+    bool skips = a.p.type == FaultType::kOff;
+    if (a.p.type == FaultType::kIntermittent && Drops(a)) skips = true;
+    if (skips) {
+      Acted(a, t);
+      takes = false;
+    }
   }
   return takes;
 }
@@ -393,6 +459,7 @@ bool FaultInjector::Image(const msgs::Image& in, msgs::Image* out) {
     if (!a.on || a.p.component != FaultComponent::kCamera) continue;
     if (a.p.type == FaultType::kOff || a.p.type == FaultType::kIntermittent) continue;  // CameraTakes
     cv::Mat next;
+    Acted(a, in.t_sample);  // every other type alters or withholds the frame
     if (!Frame(a, out->pixels, &next)) return false;
     out->pixels = next;
   }
@@ -436,9 +503,9 @@ double FaultInjector::LinkDelay_s() const {
 void FaultInjector::ObserveNav(msgs::TimeNs t, std::uint32_t checks, const char* failsafe) {
   for (std::size_t i = 0; i < faults_.size(); ++i) {
     FaultRecord& r = records_[i];
-    if (!r.started || r.detected_at_s >= 0.0) continue;
+    if (!r.started || r.effective_at_s < 0.0 || r.detected_at_s >= 0.0) continue;
     if (!baseline_taken_[i]) {
-      // What the nav already flagged when the fault began is not a sign of it.
+      // What the nav already flagged when the fault took effect is not a sign of it.
       baseline_taken_[i] = true;
       baseline_checks_[i] = checks;
     }

@@ -36,11 +36,15 @@ struct FaultRecord {
   FaultType type = FaultType::kOff;
   int motor = 0;
   double severity = 0.0;
-  double size = 0.0;            // FaultSize: what it acted with, in its key's unit
-  double start_s = 0.0;         // as scheduled
-  double end_s = -1.0;          // when it ended; -1 while (or if) it never did
-  bool started = false;         // the flight lasted until its start
-  double detected_at_s = -1.0;  // the nav's first sign of it (-1: none)
+  double size = 0.0;     // FaultSize: what it acted with, in its key's unit
+  double start_s = 0.0;  // as scheduled
+  double end_s = -1.0;   // when it ended; -1 while (or if) it never did
+  bool started = false;  // the flight lasted until its start
+  // When it first changed what the nav got (a reading off by Noticeable(), a message
+  // withheld, a frame altered, a motor weakened); -1: never (latent all along, like a
+  // GPS fault after the jam or a gyro's scale error on a flight that never turned).
+  double effective_at_s = -1.0;
+  double detected_at_s = -1.0;  // the nav's first sign of it after that (-1: none)
   std::string detected_by;      // what that sign was
 };
 
@@ -81,9 +85,9 @@ class FaultInjector {
   double LinkDelay_s() const;
 
   // What the nav shows at t: the integrity monitor's failing checks (msgs::NavCheck
-  // bits) and, the step a failsafe decides to land, its reason (else null). A started
-  // fault is detected at the first check that fails after its start and was not failing
-  // when it began, or at a failsafe's decision, whichever comes first.
+  // bits) and, the step a failsafe decides to land, its reason (else null). A fault is
+  // detected at the first check that fails after it took effect and was not failing
+  // then, or at a failsafe's decision, whichever comes first.
   void ObserveNav(msgs::TimeNs t, std::uint32_t checks, const char* failsafe);
 
   const std::vector<FaultRecord>& records() const { return records_; }
@@ -92,7 +96,9 @@ class FaultInjector {
  private:
   struct Active {
     FaultParams p;
+    std::size_t index = 0;  // in records_
     double size = 0.0;
+    double noticeable = 0.0;
     msgs::TimeNs start = 0, end = 0;
     Rng rng{0};
     bool on = false, ended = false;
@@ -117,6 +123,10 @@ class FaultInjector {
   void Apply3(Active& a, Eigen::Vector3d* v, msgs::TimeNs t);
   double Additive(Active& a, double v, msgs::TimeNs t);
   bool Drops(Active& a);
+  // The fault changed what the nav gets at t (its first time is its record's effect).
+  void Acted(const Active& a, msgs::TimeNs t);
+  // ... if the three-axis reading moved by more than it notices.
+  void ActedIf(const Active& a, const Eigen::Vector3d& before, const Eigen::Vector3d& after, msgs::TimeNs t);
   bool Frame(Active& a, const cv::Mat& in, cv::Mat* out);
 
   std::vector<Active> faults_;

@@ -67,6 +67,27 @@ double FullScale(FaultComponent component, FaultType type) {
   return 0.0;
 }
 
+double Noticeable(FaultComponent c) {
+  switch (c) {
+    case FaultComponent::kGyro:
+      return 0.01;  // rad/s (noise 0.003 a sample)
+    case FaultComponent::kAccel:
+      return 0.2;  // m/s^2 (0.09)
+    case FaultComponent::kMag:
+      return 2e-6;  // T (0.5 uT)
+    case FaultComponent::kBaro:
+      return 12.0;  // Pa: a metre (3 Pa)
+    case FaultComponent::kGps:
+      return 1.0;  // m (0.3 m)
+    case FaultComponent::kRc:
+    case FaultComponent::kCamera:
+    case FaultComponent::kMotor:
+    case FaultComponent::kLink:
+      break;
+  }
+  return 0.0;
+}
+
 double FaultSize(const FaultParams& f) {
   const double scaled = f.severity * FullScale(f.component, f.type);
   auto own = [&](const std::optional<double>& key, double fallback) { return key ? *key : fallback; };

@@ -16,4 +16,10 @@ double FullScale(FaultComponent component, FaultType type);
 // at 1), intermittent's probability the severity itself, off's and stuck's 1.
 double FaultSize(const FaultParams& fault);
 
+// The smallest change of a component's reading that counts as the fault acting (about
+// three times the sensor's noise a sample: a fault under it is latent, like a gyro's
+// scale error while nothing turns), in the component's unit; 0: any change counts
+// (the RC, the camera, a motor, the link).
+double Noticeable(FaultComponent component);
+
 }  // namespace boomerang::rig

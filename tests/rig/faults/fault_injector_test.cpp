@@ -244,21 +244,67 @@ TEST_CASE("Faults: a motor's thrust factor", "[faults]") {
   CHECK(inj.MotorFactor(0) == 1.0);
 }
 
-TEST_CASE("Faults: detected by a check that was not failing at the start, or by a failsafe", "[faults]") {
+TEST_CASE("Faults: detected by a check that was not failing when it took effect, or by a failsafe", "[faults]") {
   FaultInjector inj({Fault(FaultComponent::kBaro, FaultType::kStuck, 1.0),
                      Fault(FaultComponent::kMotor, FaultType::kThrustLoss, 1.0, 0.5)},
                     1, {});
   inj.ObserveNav(500 * kMs, msgs::kCheckUnfixed, nullptr);  // before the start: nothing
   inj.Update(1'000'000'000);
+  msgs::BaroSample baro;
+  baro.t_sample = 1'000'000'000;
+  baro.pressure_pa = 101325;
+  inj.Baro(&baro);  // held: what the nav gets has not changed yet
+  CHECK(inj.records()[0].effective_at_s < 0);
+  CHECK(inj.records()[1].effective_at_s == Approx(1.0));        // a motor acts at once
   inj.ObserveNav(1'000'000'000, msgs::kCheckUnfixed, nullptr);  // already failing: not a sign
+  inj.ObserveNav(1'200'000'000, msgs::kCheckUnfixed | msgs::kCheckGyroBias, nullptr);
+  CHECK(inj.records()[0].detected_at_s < 0);             // latent: no sign can be its
+  CHECK(inj.records()[1].detected_at_s == Approx(1.2));  // the motor's: any fresh sign
+  baro.t_sample = 1'500'000'000;
+  baro.pressure_pa = 101300;  // the air moved 2 m; the stuck reading did not
+  inj.Baro(&baro);
+  CHECK(baro.pressure_pa == 101325u);
+  CHECK(inj.records()[0].effective_at_s == Approx(1.5));
+  inj.ObserveNav(1'500'000'000, msgs::kCheckUnfixed | msgs::kCheckGyroBias, nullptr);  // failing then: not a sign
   CHECK(inj.records()[0].detected_at_s < 0);
-  inj.ObserveNav(2'000'000'000, msgs::kCheckUnfixed | msgs::kCheckBaroStuck, nullptr);
+  inj.ObserveNav(2'000'000'000, msgs::kCheckUnfixed | msgs::kCheckGyroBias | msgs::kCheckBaroStuck, nullptr);
   CHECK(inj.records()[0].detected_at_s == Approx(2.0));
   CHECK(inj.records()[0].detected_by == "nav health: barometer stuck");
-  CHECK(inj.records()[1].detected_at_s == Approx(2.0));  // the nav's first sign counts for every fault
   FaultInjector motor({Fault(FaultComponent::kMotor, FaultType::kThrustLoss, 0.0, 0.5)}, 1, {});
   motor.Update(0);
   motor.ObserveNav(0, 0, nullptr);
   motor.ObserveNav(3'000'000'000, 0, "motor");
   CHECK(motor.records()[0].detected_by == "failsafe: motor");
+}
+
+TEST_CASE("Faults: a fault takes effect when it first changes what the nav gets", "[faults]") {
+  // A gyro's scale error is latent while nothing turns (noise-sized rates are no turn).
+  FaultInjector gyro({Fault(FaultComponent::kGyro, FaultType::kScale, 1.0, 0.2)}, 1, {});  // 10 %
+  gyro.Update(1'000'000'000);
+  msgs::ImuSample imu;
+  imu.t_sample = 1'000'000'000;
+  imu.w_WB_B = Eigen::Vector3d(0.003, -0.002, 0.05);  // 0.005 rad/s of error: under 0.01
+  gyro.Imu(&imu);
+  CHECK(gyro.records()[0].effective_at_s < 0);
+  imu.t_sample = 2'000'000'000;
+  imu.w_WB_B.z() = 0.5;  // the turn: 0.05 rad/s of error
+  gyro.Imu(&imu);
+  CHECK(gyro.records()[0].effective_at_s == Approx(2.0));
+  // A GPS withheld while it has no fix (jammed) changes nothing; with a fix it does.
+  FaultInjector gps({Fault(FaultComponent::kGps, FaultType::kOff, 1.0)}, 1, {});
+  gps.Update(1'000'000'000);
+  msgs::GpsFix fix;
+  fix.t_sample = 1'000'000'000;
+  fix.has_fix = false;
+  CHECK_FALSE(gps.Gps(&fix));
+  CHECK(gps.records()[0].effective_at_s < 0);
+  fix.t_sample = 3'000'000'000;
+  fix.has_fix = true;
+  CHECK_FALSE(gps.Gps(&fix));
+  CHECK(gps.records()[0].effective_at_s == Approx(3.0));
+  // The camera: a frame not taken, or altered, at once.
+  FaultInjector camera({Fault(FaultComponent::kCamera, FaultType::kOff, 1.0)}, 1, {});
+  camera.Update(1'000'000'000);
+  CHECK_FALSE(camera.CameraTakes(1'100'000'000));
+  CHECK(camera.records()[0].effective_at_s == Approx(1.1));
 }
