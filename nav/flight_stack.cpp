@@ -186,7 +186,10 @@ void FlightStack::JudgeHealth(msgs::TimeNs t) {
   GuardHomeLanding(t);
   // The lost-position failsafe acts on the monitor's judgement.
   const LostPositionGuardParams& lp = params_.mission.lost;
-  switch (lost_.Update(health_.status().state, mission_.state(), t)) {
+  const bool camera_usable =
+      vision_ &&
+      !(health_.status().checks & (msgs::kCheckCameraSilent | msgs::kCheckCameraFrozen | msgs::kCheckCameraExposure));
+  switch (lost_.Update(health_.status().state, mission_.state(), t, camera_usable)) {
     case LostAction::kNone:
       break;
     case LostAction::kClimb:
@@ -200,6 +203,10 @@ void FlightStack::JudgeHealth(msgs::TimeNs t) {
       break;
     case LostAction::kLand:
       mission_.LandShort(estimate_, t, "lost: no fix in " + Range::Text(lp.reacquire_s) + " s; landing in place",
+                         msgs::LandingReason::kLost);
+      break;
+    case LostAction::kLandBlind:
+      mission_.LandShort(estimate_, t, "lost, and the camera cannot give a fix; landing in place",
                          msgs::LandingReason::kLost);
       break;
   }

@@ -133,8 +133,13 @@ const MissionOutput& Mission::Update(const msgs::NavEstimate& est, const LinkSta
   // Height setpoint: ramps towards the destination height at the climb/descent speed.
   const double target_z = out_.destination_W.z();
   const bool final_approach = s == NavState::kDescend && est.p_WB.z() < params_.land_slow_height_m;
-  const double down_speed =
-      final_approach ? std::min(params_.land_speed_mps, params_.descent_speed_mps) : params_.descent_speed_mps;
+  const bool short_for_a_position =
+      landing_reason_ == msgs::LandingReason::kLost || landing_reason_ == msgs::LandingReason::kWind;
+  const bool fast =
+      s == NavState::kDescend && short_for_a_position && est.p_WB.z() > params_.short_descent_slow_height_m;
+  const double down_speed = final_approach ? std::min(params_.land_speed_mps, params_.descent_speed_mps)
+                            : fast         ? std::max(params_.short_descent_speed_mps, params_.descent_speed_mps)
+                                           : params_.descent_speed_mps;
   const double up = params_.climb_speed_mps * dt_s, down = down_speed * dt_s;
   if (s == NavState::kDescend) {
     // Down until the ground stops the vehicle, whatever the barometer says: past the

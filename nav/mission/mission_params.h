@@ -48,7 +48,15 @@ struct MissionParams {
   // home at the median of 52 Monte Carlo trials (two beyond 5 m). The touchdown is safe
   // without it (clip-aware filter, land detector on thrust).
   double land_slow_height_m = 0.0;
-  double land_speed_mps = 0.7;       // m/s; never faster than descent_speed_mps
+  double land_speed_mps = 0.7;  // m/s; never faster than descent_speed_mps
+  // A landing short of home for want of a position (the lost-position and the wind
+  // failsafes: sensors and motors sound) comes down this fast to an estimated
+  // short_descent_slow_height_m, then at descent_speed_mps: every second of the descent
+  // is a second of drift on an unsupported estimate or with the wind (PX4's
+  // MPC_Z_VEL_MAX_DN above MPC_LAND_ALT1). m/s and m; a speed at or under
+  // descent_speed_mps turns it off.
+  double short_descent_speed_mps = 2.5;
+  double short_descent_slow_height_m = 15.0;
   double acceptance_radius_m = 1.0;  // waypoint reached within this horizontal distance
   double acceptance_height_m = 1.0;  // ... and this vertical distance
   std::vector<Waypoint> route;       // outbound waypoints, in order
@@ -73,6 +81,8 @@ struct MissionParams {
     a->Visit("descent_speed_mps", descent_speed_mps, "m/s", Range::Positive());
     a->Visit("land_slow_height_m", land_slow_height_m, "m", Range::NonNegative());
     a->Visit("land_speed_mps", land_speed_mps, "m/s", Range::Positive());
+    a->Visit("short_descent_speed_mps", short_descent_speed_mps, "m/s", Range::Between(0, 10));
+    a->Visit("short_descent_slow_height_m", short_descent_slow_height_m, "m", Range::NonNegative());
     a->Visit("acceptance_radius_m", acceptance_radius_m, "m", Range::Positive());
     a->Visit("acceptance_height_m", acceptance_height_m, "m", Range::Positive());
     a->Items("route", route);

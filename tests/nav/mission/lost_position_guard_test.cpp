@@ -31,6 +31,18 @@ TEST_CASE("Lost guard: climbs, waits, and lands when no fix comes", "[mission][l
   CHECK(guard.Update(NavHealthState::kLost, NavState::kDescend, 131 * kSecond) == LostAction::kNone);
 }
 
+TEST_CASE("Lost guard: with a camera that cannot give a fix it lands at once", "[mission][lost]") {
+  nav::LostPositionGuard blind({});
+  CHECK(blind.Update(NavHealthState::kDegraded, NavState::kReturn, 10 * kSecond, false) == LostAction::kNone);
+  CHECK(blind.Update(NavHealthState::kLost, NavState::kReturn, 11 * kSecond, false) == LostAction::kLandBlind);
+  CHECK(blind.Update(NavHealthState::kLost, NavState::kDescend, 12 * kSecond, false) == LostAction::kNone);
+  // The camera failing during the wait ends it.
+  nav::LostPositionGuard waiting({});
+  CHECK(waiting.Update(NavHealthState::kLost, NavState::kReturn, 10 * kSecond) == LostAction::kClimb);
+  CHECK(waiting.Update(NavHealthState::kLost, NavState::kReturn, 15 * kSecond) == LostAction::kNone);
+  CHECK(waiting.Update(NavHealthState::kLost, NavState::kReturn, 16 * kSecond, false) == LostAction::kLandBlind);
+}
+
 TEST_CASE("Lost guard: a fix within the wait resumes the mission", "[mission][lost]") {
   nav::LostPositionGuard guard({});
   CHECK(guard.Update(NavHealthState::kLost, NavState::kOutbound, 10 * kSecond) == LostAction::kClimb);

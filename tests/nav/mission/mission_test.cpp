@@ -386,6 +386,42 @@ TEST_CASE("A failsafe's short landing: lands where the vehicle is, with its reas
   CHECK(note->to == NavState::kOutbound);
 }
 
+TEST_CASE("A landing short for want of a position comes down fast to the slow height, others do not", "[mission]") {
+  // The rate of the height ramp of a descent decided at 60 m for `why`, above and below 15 m.
+  const auto rates = [](msgs::LandingReason why) {
+    nav::MissionParams p;  // 2.5 m/s down to 15 m for lost and wind; descent 1 m/s
+    p.takeoff_height_m = 60;
+    p.route = {{Eigen::Vector3d(500, 0, 60), 0.0}};
+    nav::Mission m(p);
+    FakeVehicle v;
+    m.Start(0);
+    msgs::TimeNs t = 0;
+    double high = 0.0, low = 0.0;
+    for (int i = 0; i < 60000 && m.state() != NavState::kLanded; ++i) {
+      t += kDtNs;
+      if (m.state() == NavState::kOutbound && v.est.p_WB.x() > 50.0) m.LandShort(v.est, t, "short", why);
+      const double before = m.output().height_setpoint_m;
+      const nav::MissionOutput& out = m.Update(v.est, v.Links(), t, kDt);
+      if (out.state == NavState::kDescend) {
+        const double rate = (before - out.height_setpoint_m) / kDt;
+        if (v.est.p_WB.z() > 20.0) high = std::max(high, rate);
+        if (v.est.p_WB.z() < 12.0 && out.height_setpoint_m > 0.0) low = std::max(low, rate);
+      }
+      v.Follow(out, 10.0);
+    }
+    REQUIRE(m.state() == NavState::kLanded);
+    return std::make_pair(high, low);
+  };
+  for (msgs::LandingReason why : {msgs::LandingReason::kLost, msgs::LandingReason::kWind}) {
+    const auto [high, low] = rates(why);
+    CHECK(high == Approx(2.5));
+    CHECK(low == Approx(1.0));
+  }
+  for (msgs::LandingReason why : {msgs::LandingReason::kSensor, msgs::LandingReason::kMotor}) {
+    CHECK(rates(why).first == Approx(1.0));  // a failing sensor or motor: the gentle descent
+  }
+}
+
 TEST_CASE("Each landing says why it lands there", "[mission]") {
   const auto reason_of = [](nav::MissionParams p) {
     nav::Mission m(p);
