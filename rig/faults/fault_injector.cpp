@@ -211,6 +211,7 @@ bool FaultInjector::Imu(msgs::ImuSample* m) {
           a.held = true;
         }
         Hold(gyro ? a.imu_held.w_WB_B : a.imu_held.specific_force_B, AxisMask(a.p.axis), &v);
+        Acted(a, m->t_sample);  // readings that repeat bit for bit: no working sensor's
         break;
       case FaultType::kDelay: {
         const msgs::ImuSample* old = a.imu_delay.Push(*m);
@@ -249,6 +250,7 @@ bool FaultInjector::Mag(msgs::MagSample* m) {
           a.held = true;
         }
         Hold(a.mag_held.field_B, AxisMask(a.p.axis), &m->field_B);
+        Acted(a, m->t_sample);
         break;
       case FaultType::kDelay: {
         const msgs::MagSample* old = a.mag_delay.Push(*m);
@@ -287,6 +289,7 @@ bool FaultInjector::Baro(msgs::BaroSample* m) {
           a.held = true;
         }
         m->pressure_pa = a.baro_held.pressure_pa;
+        Acted(a, m->t_sample);
         break;
       case FaultType::kDelay: {
         const msgs::BaroSample* old = a.baro_delay.Push(*m);
@@ -334,6 +337,7 @@ bool FaultInjector::Gps(msgs::GpsFix* m) {
           Hold(a.gps_held.v_W, mask, &m->v_W);
           m->has_fix = true;
           m->t_sample = t;
+          Acted(a, t);
         }
         break;
       case FaultType::kDelay: {

@@ -184,9 +184,10 @@ TEST_CASE("return_home_autzen_dark: lost without the camera, it lands short inst
   // (camera_silent_after_s: the camera said nothing more).
   CHECK(health.at("first_degraded_at_s").get<double>() == Approx(128.9).margin(0.1));
   CHECK(health.at("first_lost_at_s").get<double>() <= 128.0 + 90.0);
-  // It decides 30 s after (reacquire_s) and lands within the bound of docs/failsafes.md.
-  CHECK(r.ending.decided_at_s == Approx(health.at("first_lost_at_s").get<double>() + 30.0).margin(0.1));
-  CHECK(r.ending.from_decision_m < 400.0);
+  // It decides at once (the camera is silent: no wait can bring a fix back) and lands
+  // within the bound of docs/failsafes.md.
+  CHECK(r.ending.decided_at_s == Approx(health.at("first_lost_at_s").get<double>()).margin(0.1));
+  CHECK(r.ending.from_decision_m < 250.0);
 }
 
 // The return starting 308 m beyond the orthophoto's west edge, over no-data fill: the

@@ -245,7 +245,8 @@ TEST_CASE("Faults: a motor's thrust factor", "[faults]") {
 }
 
 TEST_CASE("Faults: detected by a check that was not failing when it took effect, or by a failsafe", "[faults]") {
-  FaultInjector inj({Fault(FaultComponent::kBaro, FaultType::kStuck, 1.0),
+  // A barometer drifting 2 Pa/s acts once it is a metre (12 Pa) off.
+  FaultInjector inj({Fault(FaultComponent::kBaro, FaultType::kDrift, 1.0),
                      Fault(FaultComponent::kMotor, FaultType::kThrustLoss, 1.0, 0.5)},
                     1, {});
   inj.ObserveNav(500 * kMs, msgs::kCheckUnfixed, nullptr);  // before the start: nothing
@@ -253,23 +254,32 @@ TEST_CASE("Faults: detected by a check that was not failing when it took effect,
   msgs::BaroSample baro;
   baro.t_sample = 1'000'000'000;
   baro.pressure_pa = 101325;
-  inj.Baro(&baro);  // held: what the nav gets has not changed yet
+  inj.Baro(&baro);
   CHECK(inj.records()[0].effective_at_s < 0);
   CHECK(inj.records()[1].effective_at_s == Approx(1.0));        // a motor acts at once
   inj.ObserveNav(1'000'000'000, msgs::kCheckUnfixed, nullptr);  // already failing: not a sign
   inj.ObserveNav(1'200'000'000, msgs::kCheckUnfixed | msgs::kCheckGyroBias, nullptr);
   CHECK(inj.records()[0].detected_at_s < 0);             // latent: no sign can be its
   CHECK(inj.records()[1].detected_at_s == Approx(1.2));  // the motor's: any fresh sign
-  baro.t_sample = 1'500'000'000;
-  baro.pressure_pa = 101300;  // the air moved 2 m; the stuck reading did not
+  baro.t_sample = 7'000'000'000;
+  inj.Baro(&baro);  // 12 Pa off: not yet more
+  CHECK(inj.records()[0].effective_at_s < 0);
+  baro.t_sample = 8'000'000'000;
+  baro.pressure_pa = 101325;
   inj.Baro(&baro);
-  CHECK(baro.pressure_pa == 101325u);
-  CHECK(inj.records()[0].effective_at_s == Approx(1.5));
-  inj.ObserveNav(1'500'000'000, msgs::kCheckUnfixed | msgs::kCheckGyroBias, nullptr);  // failing then: not a sign
+  CHECK(baro.pressure_pa == 101339u);
+  CHECK(inj.records()[0].effective_at_s == Approx(8.0));
+  inj.ObserveNav(8'000'000'000, msgs::kCheckUnfixed | msgs::kCheckGyroBias, nullptr);  // failing then: not a sign
   CHECK(inj.records()[0].detected_at_s < 0);
-  inj.ObserveNav(2'000'000'000, msgs::kCheckUnfixed | msgs::kCheckGyroBias | msgs::kCheckBaroStuck, nullptr);
-  CHECK(inj.records()[0].detected_at_s == Approx(2.0));
-  CHECK(inj.records()[0].detected_by == "nav health: barometer stuck");
+  inj.ObserveNav(9'000'000'000, msgs::kCheckUnfixed | msgs::kCheckGyroBias | msgs::kCheckBaroInconsistent, nullptr);
+  CHECK(inj.records()[0].detected_at_s == Approx(9.0));
+  CHECK(inj.records()[0].detected_by == "nav health: barometer inconsistent");
+  // A stuck reading acts at once: samples that repeat bit for bit are no working sensor's.
+  FaultInjector stuck({Fault(FaultComponent::kBaro, FaultType::kStuck, 1.0)}, 1, {});
+  stuck.Update(1'000'000'000);
+  baro.t_sample = 1'020'000'000;
+  stuck.Baro(&baro);
+  CHECK(stuck.records()[0].effective_at_s == Approx(1.02));
   FaultInjector motor({Fault(FaultComponent::kMotor, FaultType::kThrustLoss, 0.0, 0.5)}, 1, {});
   motor.Update(0);
   motor.ObserveNav(0, 0, nullptr);
