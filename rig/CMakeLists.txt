@@ -39,7 +39,7 @@ boomerang_embed_text(boomerang_scenario ../data/compute/jetson_tx2.yaml boomeran
 boomerang_library(boomerang_rig
   SOURCES trial.cpp ${BOOMERANG_CAMERA_TASK} flight_metrics.cpp flight_outputs.cpp trajectory_recorder.cpp trajectory_plot.cpp plot_axes.cpp vision_log.cpp
           timing_log.cpp two_computers.cpp ending.cpp companion/compute_model.cpp companion/frame_pipeline.cpp
-          faults/fault_injector.cpp faults/fault_severity.cpp
+          faults/fault_injector.cpp faults/fault_severity.cpp pilot/stick_timeline.cpp
   LINKS boomerang_rig_core boomerang_scenario boomerang_physics boomerang_sensors boomerang_nav
         boomerang_nav_flight_controller boomerang_link ${BOOMERANG_RENDER_LIB}
         nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio)

@@ -8,4 +8,5 @@ boomerang_library(boomerang_nav_control
     stabiliser.cpp
     ptp_autopilot.cpp
     gain_profile.cpp
+    stick_shaping.cpp
   LINKS boomerang_base Eigen3::Eigen)

@@ -2,6 +2,7 @@ add_subdirectory(base)
 add_subdirectory(link)
 add_subdirectory(companion)
 add_subdirectory(faults)
+add_subdirectory(pilot)
 
 boomerang_test(rig_tests
   SOURCES config_node_test.cpp scheduler_test.cpp scenario_config_test.cpp scenario_keys_test.cpp trial_test.cpp

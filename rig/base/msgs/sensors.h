@@ -43,12 +43,20 @@ struct GpsFix {
   std::uint8_t satellites = 0;
 };
 
-// /drone/rc: the radio-control link. The rig's pilot only ever says "carry on" or
-// "come home"; link_ok is false once the jammer takes the link away.
+// The flight modes a pilot selects on the RC's mode switch (PX4's Stabilized, Altitude,
+// Position). kAuto: no pilot, the mission flies (the planned route).
+enum class ManualMode : std::uint8_t { kAuto = 0, kStabilized = 1, kAltitude = 2, kPosition = 3 };
+
+// /drone/rc: the radio-control link: the four sticks, normalised like PX4's
+// manual_control_setpoint (roll, pitch, yaw in -1..1, right / nose down / clockwise
+// positive; throttle -1..1, the centre being the hover in the assisted modes), the mode
+// switch and the return-home switch. link_ok is false once the jammer takes the link away.
 struct RcFrame {
   TimeNs t_sample = 0;
   bool link_ok = false;
   bool return_home_switch = false;
+  double roll = 0.0, pitch = 0.0, yaw = 0.0, throttle = 0.0;
+  ManualMode mode = ManualMode::kAuto;
 };
 
 }  // namespace boomerang::msgs

@@ -7,5 +7,6 @@ boomerang_test(nav_control_tests
     stabiliser_test.cpp
     ptp_autopilot_test.cpp
     gain_profile_test.cpp
+    stick_shaping_test.cpp
   LINKS boomerang_nav_control
   LABELS nav)
