@@ -76,11 +76,20 @@ msgs::MotorCommand Stabiliser::Update(const msgs::NavEstimate& est, const msgs::
   u.y() = pitch_rate_.Update(rate_sp.y(), est.w_WB_B.y() * rs, dt);
   u.z() = yaw_rate_.Update(rate_sp.z(), est.w_WB_B.z() * rs, dt);
 
-  // Height: position -> speed -> acceleration -> collective.
-  const double speed_sp = height_position_.Update(cmd.height_m * p.height_scale, est.p_WB.z() * p.height_scale, dt);
-  const double accel_sp = height_speed_.Update(speed_sp, est.v_WB.z() * p.speed_scale, dt);
-  const double collective =
-      height_accel_.Update(accel_sp, est.a_WB.z() * p.accel_scale, dt) + p.height_accel_feedforward * accel_sp;
+  // Height: position -> speed -> acceleration -> collective; or, in stabilized manual
+  // flight, the pilot's collective (the height loops wait, cleared, for the next mode).
+  const bool manual_collective = std::isfinite(cmd.collective_ratio);
+  double speed_sp = 0.0, accel_sp = 0.0, collective = 0.0;
+  if (manual_collective) {
+    height_position_.Reset();
+    height_speed_.Reset();
+    height_accel_.Reset();
+  } else {
+    speed_sp = height_position_.Update(cmd.height_m * p.height_scale, est.p_WB.z() * p.height_scale, dt);
+    accel_sp = height_speed_.Update(speed_sp, est.v_WB.z() * p.speed_scale, dt);
+    collective =
+        height_accel_.Update(accel_sp, est.a_WB.z() * p.accel_scale, dt) + p.height_accel_feedforward * accel_sp;
+  }
   const double cos_tilt = std::max(attitude.cos_tilt, kMinCosTilt);
 
   msgs::MotorCommand out;
@@ -94,6 +103,8 @@ msgs::MotorCommand Stabiliser::Update(const msgs::NavEstimate& est, const msgs::
     double base = p.hover_power + p.collective_output_scale * collective;
     // Thrust goes with power squared, so 1/cos of thrust is 1/sqrt(cos) of power.
     if (p.tilt_compensation) base /= std::sqrt(cos_tilt);
+    if (manual_collective)
+      base = p.hover_power * std::sqrt(std::max(cmd.collective_ratio, 0.0));  // as flown: no compensation
     // The cap scales the whole wrench: below the hover thrust the torques fall with it.
     // Thrust goes with power squared, torque with base times differential power, so
     // both the base and the differential scale by the root of the cap.
@@ -112,6 +123,7 @@ msgs::MotorCommand Stabiliser::Update(const msgs::NavEstimate& est, const msgs::
     const double a_z = p.collective_output_scale * collective;
     double thrust = std::max(hover_thrust_n_ * (kGravity + a_z) / kGravity, 0.0);
     if (p.tilt_compensation) thrust /= cos_tilt;
+    if (manual_collective) thrust = std::max(cmd.collective_ratio, 0.0) * hover_thrust_n_;
     thrust = std::min(thrust, cmd.max_thrust_ratio * hover_thrust_n_);
     BodyWrench w;
     w.thrust_n = thrust;

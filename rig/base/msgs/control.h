@@ -31,6 +31,9 @@ struct AttitudeHeightCommand {
   // The vehicle may have landed (the mission's touchdown test holds, not yet confirmed):
   // the attitude loops hold their integrals, as PX4 freezes its rate integrators then.
   bool maybe_landed = false;
+  // Stabilized (manual) flight: the collective thrust over the hover thrust, flown
+  // directly instead of the height loops; NaN (every automatic command): the height loops.
+  double collective_ratio = std::numeric_limits<double>::quiet_NaN();
 };
 
 // A stamped 3-vector: /drone/rotation (roll, pitch, yaw in rad),

@@ -2,6 +2,7 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "nav/control/attitude.h"
@@ -150,6 +151,27 @@ TEST_CASE("The command's thrust cap limits the collective of both mixers", "[sta
     const BodyWrench got = MotorWrench(p.mixer, capped_out.power);
     CHECK(want_free.thrust_n > hover_thrust);
     CHECK_THAT(got.thrust_n, WithinAbs(0.3 * hover_thrust, 1e-6 * hover_thrust));
+  }
+}
+
+TEST_CASE("A stabilized command's collective is flown as given, whatever the height", "[stabiliser]") {
+  for (const GainProfile& g : {TunedGains(), PaperGains()}) {
+    INFO("profile " << g.name);
+    const StabiliserParams& p = g.stabiliser;
+    Stabiliser stab(p);
+    const double hover_thrust = stab.mixer().UniformThrust(p.hover_power);
+    msgs::AttitudeHeightCommand cmd;
+    cmd.height_m = 50.0;  // ignored: far above, the height loops would ask for all they have
+    for (double ratio : {0.5, 1.0, 1.4}) {
+      cmd.collective_ratio = ratio;
+      const BodyWrench w = MotorWrench(p.mixer, stab.Update(Level(), cmd, 0).power);
+      CHECK_THAT(w.thrust_n, WithinAbs(ratio * hover_thrust, 1e-3 * hover_thrust));
+    }
+    // Back to the height loops (NaN), they start afresh: the first step is the one of a
+    // stabiliser that never flew stabilized.
+    Stabiliser fresh(p);
+    cmd.collective_ratio = std::numeric_limits<double>::quiet_NaN();
+    CHECK(stab.Update(Level(), cmd, 0).power == fresh.Update(Level(), cmd, 0).power);
   }
 }
 
