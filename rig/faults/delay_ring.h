@@ -20,7 +20,6 @@ class DelayRing {
     if (count_ < ring_.size()) ++count_;
     return count_ < ring_.size() ? nullptr : &ring_[next_];
   }
-  std::size_t depth() const { return ring_.size() - 1; }
 
  private:
   std::vector<Msg> ring_;

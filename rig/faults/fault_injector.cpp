@@ -170,6 +170,20 @@ double FaultInjector::Additive(Active& a, double v, msgs::TimeNs t) {
 
 bool FaultInjector::Drops(Active& a) { return a.rng.Uniform01() < a.size; }
 
+bool FaultInjector::Withholds(Active& a, msgs::TimeNs t, bool counts) {
+  const bool withheld =
+      a.p.type == FaultType::kOff || (a.p.type == FaultType::kIntermittent && Drops(a));  // a draw only if intermittent
+  if (withheld && counts) Acted(a, t);
+  return withheld;
+}
+
+template <class Msg>
+const Msg* FaultInjector::Delayed(Active& a, DelayRing<Msg>& ring, const Msg& m, bool counts) {
+  const Msg* old = ring.Push(m);
+  if (!old && counts) Acted(a, m.t_sample);
+  return old;
+}
+
 void FaultInjector::Acted(const Active& a, msgs::TimeNs t) {
   FaultRecord& r = records_[a.index];
   if (r.effective_at_s < 0.0) r.effective_at_s = msgs::ToSeconds(t);
@@ -192,18 +206,13 @@ void Hold(const Eigen::Vector3d& held, const Eigen::Vector3d& mask, Eigen::Vecto
 bool FaultInjector::Imu(msgs::ImuSample* m) {
   for (Active& a : faults_) {
     if (!a.on || !IsImu(a.p.component)) continue;
+    if (Withholds(a, m->t_sample)) return false;  // one chip, one message: the IMU stops
     const bool gyro = a.p.component == FaultComponent::kGyro;
     Eigen::Vector3d& v = gyro ? m->w_WB_B : m->specific_force_B;
     const Eigen::Vector3d before = v;
     switch (a.p.type) {
       case FaultType::kOff:
-        Acted(a, m->t_sample);
-        return false;  // one chip, one message: the IMU stops
       case FaultType::kIntermittent:
-        if (Drops(a)) {
-          Acted(a, m->t_sample);
-          return false;
-        }
         break;
       case FaultType::kStuck:
         if (!a.held) {
@@ -214,11 +223,8 @@ bool FaultInjector::Imu(msgs::ImuSample* m) {
         Acted(a, m->t_sample);  // readings that repeat bit for bit: no working sensor's
         break;
       case FaultType::kDelay: {
-        const msgs::ImuSample* old = a.imu_delay.Push(*m);
-        if (!old) {
-          Acted(a, m->t_sample);
-          return false;
-        }
+        const msgs::ImuSample* old = Delayed(a, a.imu_delay, *m);
+        if (!old) return false;
         v = gyro ? old->w_WB_B : old->specific_force_B;  // old data, stamped as it arrives
         break;
       }
@@ -233,16 +239,11 @@ bool FaultInjector::Imu(msgs::ImuSample* m) {
 bool FaultInjector::Mag(msgs::MagSample* m) {
   for (Active& a : faults_) {
     if (!a.on || a.p.component != FaultComponent::kMag) continue;
+    if (Withholds(a, m->t_sample)) return false;
     const Eigen::Vector3d before = m->field_B;
     switch (a.p.type) {
       case FaultType::kOff:
-        Acted(a, m->t_sample);
-        return false;
       case FaultType::kIntermittent:
-        if (Drops(a)) {
-          Acted(a, m->t_sample);
-          return false;
-        }
         break;
       case FaultType::kStuck:
         if (!a.held) {
@@ -253,11 +254,8 @@ bool FaultInjector::Mag(msgs::MagSample* m) {
         Acted(a, m->t_sample);
         break;
       case FaultType::kDelay: {
-        const msgs::MagSample* old = a.mag_delay.Push(*m);
-        if (!old) {
-          Acted(a, m->t_sample);
-          return false;
-        }
+        const msgs::MagSample* old = Delayed(a, a.mag_delay, *m);
+        if (!old) return false;
         m->field_B = old->field_B;
         break;
       }
@@ -272,16 +270,11 @@ bool FaultInjector::Mag(msgs::MagSample* m) {
 bool FaultInjector::Baro(msgs::BaroSample* m) {
   for (Active& a : faults_) {
     if (!a.on || a.p.component != FaultComponent::kBaro) continue;
+    if (Withholds(a, m->t_sample)) return false;
     const double before = static_cast<double>(m->pressure_pa);
     switch (a.p.type) {
       case FaultType::kOff:
-        Acted(a, m->t_sample);
-        return false;
       case FaultType::kIntermittent:
-        if (Drops(a)) {
-          Acted(a, m->t_sample);
-          return false;
-        }
         break;
       case FaultType::kStuck:
         if (!a.held) {
@@ -292,11 +285,8 @@ bool FaultInjector::Baro(msgs::BaroSample* m) {
         Acted(a, m->t_sample);
         break;
       case FaultType::kDelay: {
-        const msgs::BaroSample* old = a.baro_delay.Push(*m);
-        if (!old) {
-          Acted(a, m->t_sample);
-          return false;
-        }
+        const msgs::BaroSample* old = Delayed(a, a.baro_delay, *m);
+        if (!old) return false;
         m->pressure_pa = old->pressure_pa;
         break;
       }
@@ -314,16 +304,12 @@ bool FaultInjector::Baro(msgs::BaroSample* m) {
 bool FaultInjector::Gps(msgs::GpsFix* m) {
   for (Active& a : faults_) {
     if (!a.on || a.p.component != FaultComponent::kGps) continue;
+    // Withholding a message without a fix (a jammed receiver's) changes nothing.
+    if (Withholds(a, m->t_sample, m->has_fix)) return false;
     const msgs::GpsFix before = *m;
     switch (a.p.type) {
       case FaultType::kOff:
-        if (m->has_fix) Acted(a, m->t_sample);  // withholding a message without a fix changes nothing
-        return false;
       case FaultType::kIntermittent:
-        if (Drops(a)) {
-          if (m->has_fix) Acted(a, m->t_sample);
-          return false;
-        }
         break;
       case FaultType::kStuck:
         if (!a.held && m->has_fix) {
@@ -341,11 +327,8 @@ bool FaultInjector::Gps(msgs::GpsFix* m) {
         }
         break;
       case FaultType::kDelay: {
-        const msgs::GpsFix* old = a.gps_delay.Push(*m);
-        if (!old) {
-          if (m->has_fix) Acted(a, m->t_sample);
-          return false;
-        }
+        const msgs::GpsFix* old = Delayed(a, a.gps_delay, *m, m->has_fix);
+        if (!old) return false;
         const msgs::TimeNs t = m->t_sample;
         *m = *old;
         m->t_sample = t;
@@ -374,17 +357,11 @@ bool FaultInjector::Rc(msgs::RcFrame* m) {
         m->return_home_switch = false;
         break;
       case FaultType::kIntermittent:
-        if (Drops(a)) {
-          Acted(a, m->t_sample);
-          return false;
-        }
+        if (Withholds(a, m->t_sample)) return false;
         break;
       case FaultType::kDelay: {
-        const msgs::RcFrame* old = a.rc_delay.Push(*m);
-        if (!old) {
-          Acted(a, m->t_sample);
-          return false;
-        }
+        const msgs::RcFrame* old = Delayed(a, a.rc_delay, *m);
+        if (!old) return false;
         const msgs::TimeNs t = m->t_sample;
         *m = *old;
         m->t_sample = t;

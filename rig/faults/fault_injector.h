@@ -123,6 +123,12 @@ class FaultInjector {
   void Apply3(Active& a, Eigen::Vector3d* v, msgs::TimeNs t);
   double Additive(Active& a, double v, msgs::TimeNs t);
   bool Drops(Active& a);
+  // Off, or an intermittent fault's dropout (its one draw): the message is withheld,
+  // and the fault acted if the message carried anything (`counts`).
+  bool Withholds(Active& a, msgs::TimeNs t, bool counts = true);
+  // A delay's ring handing back its old message, or null while it fills (withheld).
+  template <class Msg>
+  const Msg* Delayed(Active& a, DelayRing<Msg>& ring, const Msg& m, bool counts = true);
   // The fault changed what the nav gets at t (its first time is its record's effect).
   void Acted(const Active& a, msgs::TimeNs t);
   // ... if the three-axis reading moved by more than it notices.
