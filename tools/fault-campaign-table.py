@@ -51,12 +51,13 @@ def main(runs, window):
             rows[kind].append(line)
     total = Counter()
     print(f"| fault | trials | latent | detected ≤ {window:g} s | later sign | harmless | missed | "
-          "detection delay median / max, s | home ≤ 5 m | home error median, m | outcomes | endings |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+          "detection delay median / max, s | detected by | home ≤ 5 m | home error median, m | outcomes | endings |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for kind in sorted(rows):
         lines = rows[kind]
         n = len(lines)
         detected, delays, harmless, started, late, latent = 0, [], 0, 0, 0, 0
+        signs = Counter()
         outcomes, endings = Counter(), Counter()
         errors = []
         success = 0
@@ -76,6 +77,8 @@ def main(runs, window):
             if f.get("detected") and f["detection_delay_s"] <= window:
                 detected += 1
                 delays.append(f["detection_delay_s"])
+                sign = f.get("detected_by", "?")
+                signs[sign.split(": ", 1)[-1] if sign.startswith("nav health: ") else sign] += 1
                 continue
             late += 1 if f.get("detected") else 0
             if l.get("success"):
@@ -96,7 +99,7 @@ def main(runs, window):
         missed = started - latent - detected - harmless
         total["missed"] += missed
         print(f"| {kind} | {trials} | {latent} | {detected}/{started - latent} | {late} | {harmless} | {missed} | {fmt(median(delays))} / "
-              f"{fmt(max(delays) if delays else None)} | {success}/{n} | {fmt(median(errors), 2)} | "
+              f"{fmt(max(delays) if delays else None)} | {', '.join(f'{k} {v}' for k, v in signs.most_common(2)) or '–'} | {success}/{n} | {fmt(median(errors), 2)} | "
               f"{', '.join(f'{k} {v}' for k, v in sorted(outcomes.items()))} | "
               f"{', '.join(f'{k} {v}' for k, v in sorted(endings.items()))} |")
     print()
