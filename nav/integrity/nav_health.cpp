@@ -43,6 +43,11 @@ NavHealthMonitor::NavHealthMonitor(const NavHealthParams& params)
 void NavHealthMonitor::OnImu(const msgs::ImuSample& imu) {
   const double dt = last_imu_t_ < 0 ? 0.0 : msgs::ToSeconds(imu.t_sample - last_imu_t_);
   last_imu_t_ = imu.t_sample;
+  if (dt > 0.0) {
+    if (imu_period_s_ <= 0.0 || dt < imu_period_s_) imu_period_s_ = dt;
+    const double missing = std::max(0.0, std::round(dt / imu_period_s_) - 1.0);
+    imu_missing_rate_ = imu_missing_rate_ * std::exp(-dt / kNoiseWindowS) + missing / kNoiseWindowS;
+  }
   // Second differences remove the motion's rate and its steady change: what is left at
   // 1 kHz is the sensor's white noise (6 sigma^2 in the mean square).
   const double k = -std::expm1(-dt / kNoiseWindowS);
@@ -210,6 +215,7 @@ bool NavHealthMonitor::Update(const NavHealthInputs& in) {
   }
   if (exposure_run_ >= params_.exposure_frames) failed |= msgs::kCheckCameraExposure;
   if (in.flying && ImuNoise(1) > params_.gyro_noise_bound_radps) failed |= msgs::kCheckGyroNoisy;
+  if (in.flying && imu_missing_rate_ > params_.imu_missing_bound_hz) failed |= msgs::kCheckImuIntermittent;
   if (in.flying && ImuNoise(0) > params_.accel_noise_bound_mps2) failed |= msgs::kCheckAccelNoisy;
   if (blind_run_ >= params_.blind_frames) failed |= msgs::kCheckCameraBlind;
   if (static_cast<int>(scale_count_) >= params_.scale_window &&

@@ -108,6 +108,9 @@ class NavHealthMonitor {
   // running mean of the squared second difference (6 sigma^2 for white noise).
   std::array<double, 6> imu_prev_{}, imu_prev2_{}, imu_d2_{};
   int imu_samples_ = 0;
+  // The IMU's sample period (the shortest seen) and its missing samples per second.
+  double imu_period_s_ = 0.0;
+  double imu_missing_rate_ = 0.0;
   msgs::TimeNs last_imu_sample_t_ = -1;
 };
 

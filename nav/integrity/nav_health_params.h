@@ -30,6 +30,10 @@ struct NavHealthParams {
   // A sensor with no sample for this long is silent: degraded, and named (the IMU at
   // 1 kHz, the magnetometer at 100 Hz and the barometer at 50 Hz miss 25 samples or more), s.
   double silent_after_s = 0.5;
+  // IMU samples missing (a gap between two longer than the shortest seen counts the
+  // samples it lost), per second over 1 s, in flight: past this the IMU is intermittent
+  // (a working one at 1 kHz misses none), 1/s.
+  double imu_missing_bound_hz = 20.0;
   // The filter's own bias estimates past these are no MEMS part's bias but a failure
   // the filter is absorbing (the turn-on biases are 0.0017 rad/s and 0.05 m/s^2, 1-sigma):
   // rad/s, m/s^2.
@@ -88,6 +92,7 @@ struct NavHealthParams {
     a->Visit("nis_mean_bound", nis_mean_bound, "", Range::Positive());
     a->Visit("stuck_samples", stuck_samples, "", Range::Between(2, 100000));
     a->Visit("silent_after_s", silent_after_s, "s", Range::Positive());
+    a->Visit("imu_missing_bound_hz", imu_missing_bound_hz, "1/s", Range::Positive());
     a->Visit("gyro_bias_bound_radps", gyro_bias_bound_radps, "rad/s", Range::Positive());
     a->Visit("accel_bias_bound_mps2", accel_bias_bound_mps2, "m/s^2", Range::Positive());
     a->Visit("refusal_rate_bound_hz", refusal_rate_bound_hz, "1/s", Range::Positive());

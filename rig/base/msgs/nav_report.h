@@ -52,7 +52,8 @@ enum NavCheck : std::uint32_t {
   kCheckGyroNoisy = 1u << 23,             // the gyro far noisier than any working one
   kCheckAccelNoisy = 1u << 24,            // ... the accelerometer
   kCheckHeightScale = 1u << 25,           // the map's scale says the height is wrong
-  kCheckCount = 26,
+  kCheckImuIntermittent = 1u << 26,       // IMU samples missing, again and again
+  kCheckCount = 27,
 };
 // "IMU stuck", "barometer silent", ...: the name of one check bit.
 const char* NavCheckName(std::uint32_t bit);

@@ -70,6 +70,8 @@ const char* NavCheckName(std::uint32_t bit) {
       return "accelerometer noisy";
     case kCheckHeightScale:
       return "height disagrees with the camera";
+    case kCheckImuIntermittent:
+      return "IMU intermittent";
     default:
       return "?";
   }

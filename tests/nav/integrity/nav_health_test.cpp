@@ -478,6 +478,28 @@ TEST_CASE("Nav health: a silent camera, and one too dark or too bright", "[integ
   CHECK(frames(45.0, 10) == 0u);  // dim, but within the flight's range
 }
 
+TEST_CASE("Nav health: an IMU that misses samples again and again, and one that misses none", "[integrity]") {
+  nav::NavHealthParams p;  // 20 missing a second, over 1 s
+  auto fly = [&](int keep_one_in, int drop_every) {
+    nav::NavHealthMonitor m(p);
+    msgs::ImuSample imu;
+    imu.specific_force_B = Eigen::Vector3d(0.0, 0.0, 9.81);
+    for (int k = 0; k < 3000; ++k) {  // 3 s at 1 kHz
+      imu.t_sample = static_cast<msgs::TimeNs>(k) * 1'000'000;
+      imu.w_WB_B.x() = 1e-4 * k;  // alive
+      const bool dropped = drop_every > 0 && k % drop_every == 0;
+      if (k % keep_one_in == 0 && !dropped) m.OnImu(imu);
+      if (k % 10 == 0) m.Update(Aided(imu.t_sample));
+    }
+    return m.status().checks & msgs::kCheckImuIntermittent;
+  };
+  CHECK(fly(1, 0) == 0u);                            // every sample
+  CHECK(fly(1, 100) == 0u);                          // 10 missing a second: within the bound
+  CHECK(fly(1, 20) == msgs::kCheckImuIntermittent);  // 50 a second
+  CHECK(fly(1, 3) == msgs::kCheckImuIntermittent);   // a third of them
+  CHECK(fly(2, 0) == 0u);                            // a 500 Hz IMU that sends all it has is no intermittent one
+}
+
 TEST_CASE("Nav health: a gyro far noisier than a working one, a working one with motion is not", "[integrity]") {
   nav::NavHealthParams p;  // 0.02 rad/s a sample
   auto fly = [&](double gyro_sigma, double accel_sigma) {
