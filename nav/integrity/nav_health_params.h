@@ -51,11 +51,14 @@ struct NavHealthParams {
   // many of those the front end looked at in a row with fewer than blind_features
   // features (dark, overexposed, fogged, or ground without texture). Blindness is judged
   // only at an estimated height of camera_min_height_m or more: lower, the orthophoto's
-  // texture is too coarse for features (a healthy landing's last 6 m has almost none).
+  // texels grow past the camera's pixels and the rendered view is too soft for features
+  // (healthy trial descents over Autzen fall under 10 features between 20 and 8 m,
+  // depending on the ground and the camera's gain and contrast). A property of the
+  // world's imagery, not of the camera: set it for the orthophoto flown.
   int frozen_frames = 3;
   int blind_frames = 20;
   int blind_features = 10;
-  double camera_min_height_m = 10.0;
+  double camera_min_height_m = 30.0;
   // In flight with frames seen before, none for this long: the camera is silent, s.
   double camera_silent_after_s = 1.0;
   // This many frames in a row darker or brighter than these means (grey levels 0-255):

@@ -337,7 +337,7 @@ TEST_CASE("Nav health: a frozen camera and a blind one", "[integrity]") {
 }
 
 TEST_CASE("Nav health: blindness is judged only where the ground has texture to see", "[integrity]") {
-  nav::NavHealthParams p;  // 20 frames under 10 features, at 10 m or more
+  nav::NavHealthParams p;  // 20 frames under 10 features, at 30 m or more
   nav::NavHealthMonitor m(p);
   msgs::TimeNs t = 0;
   auto frames = [&](double height_m, int n) {
@@ -347,9 +347,9 @@ TEST_CASE("Nav health: blindness is judged only where the ground has texture to 
     }
     return m.status().checks & msgs::kCheckCameraBlind;
   };
-  CHECK(frames(6.0, 100) == 0u);  // a landing's last metres: no features, no verdict
-  CHECK(frames(12.0, 19) == 0u);
-  CHECK(frames(12.0, 1) == msgs::kCheckCameraBlind);
+  CHECK(frames(20.0, 100) == 0u);  // a landing's last metres: no features, no verdict
+  CHECK(frames(32.0, 19) == 0u);
+  CHECK(frames(32.0, 1) == msgs::kCheckCameraBlind);
 }
 
 TEST_CASE("Nav health: a camera suddenly far darker than the ground it has been seeing", "[integrity]") {
