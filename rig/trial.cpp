@@ -385,6 +385,10 @@ struct Trial::Impl {
       End("crashed", world.CrashReason());
     } else if (stack.state() == msgs::NavState::kLanded && tr.on_ground) {
       End("landed", "touchdown, motors off");
+    } else if (two && two->flight_controller().failsafe_state() == nav::CommandFailsafeState::kLanded && tr.on_ground) {
+      // The flight controller landed on its own (the link gone): the companion, cut off,
+      // may never hear of it.
+      End("landed", "touchdown on the flight controller's failsafe, motors off");
     } else if (stack.state() == msgs::NavState::kAborted) {
       End("aborted", "the nav aborted the mission");
     } else if (tick >= end_tick) {

@@ -186,6 +186,16 @@ TEST_CASE(
   CHECK(r.outcome == "landed");
   CHECK(r.home_error_m < 2.0);
 
+  // Off for good: the FC holds, descends and lands on its own; the companion, cut off,
+  // never hears of it, and the flight still ends there, landed (not a timeout).
+  const rig::Scenario cut =
+      rig::LoadScenario(hover, {"timing.profile=pc", "faults=[{component: link, type: off, start_s: 20}]"});
+  const rig::TrialResult c = rig::Trial(cut, 1).Run();
+  INFO("cut for good: " << c.outcome << " (" << c.outcome_reason << ") at " << c.sim_time_s << " s");
+  CHECK(c.outcome == "landed");
+  CHECK(c.outcome_reason == "touchdown on the flight controller's failsafe, motors off");
+  CHECK(c.sim_time_s < cut.duration_s);
+
   // A fifth of the messages lost from 20 s to the end; and a 0.2 s delay: neither engages
   // the failsafe (commands still come within its 0.5 s), both are counted or felt.
   const rig::Scenario lossy = rig::LoadScenario(
