@@ -154,12 +154,7 @@ void VisualNavigation::Localise(const Estimator& estimator, const msgs::NavEstim
   outcome_.inliers = last_fix_.alignment.inliers;
   outcome_.comparisons = last_fix_.comparisons;
   outcome_.reason = last_fix_.reason;
-  const GroundAlignment& a = last_fix_.alignment;
-  const AlignmentParams& quality = params_.localizer.alignment;
-  if (a.found && a.inliers >= quality.min_inliers &&
-      a.inliers >= quality.min_inlier_ratio * static_cast<double>(a.matches)) {
-    outcome_.fix_scale = a.scale;
-  }
+  if (last_fix_.alignment.found && last_fix_.alignment.supported) outcome_.fix_scale = last_fix_.alignment.scale;
   if (!last_fix_.accepted) {
     ++stats_.map_fixes_refused;
     return;

@@ -35,6 +35,7 @@ class ManualControl {
 
  private:
   ManualControlParams params_;
+  StickShapingParams throttle_;  // the altitude mode's: the hold band, no expo
   double yaw_sp_ = 0.0;
   double height_sp_ = 0.0;
 };

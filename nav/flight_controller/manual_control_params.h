@@ -8,12 +8,12 @@
 namespace boomerang::nav {
 
 struct ManualControlParams {
-  StickShapingParams sticks;       // roll, pitch and yaw
-  double throttle_deadband = 0.1;  // the assisted modes' hover band around the centre (MPC_HOLD_DZ)
-  double max_tilt_deg = 25.0;      // full roll or pitch stick (MPC_MAN_TILT_MAX)
-  double max_yaw_rate_dps = 90.0;  // full yaw stick (MPC_MAN_Y_MAX)
-  double max_climb_mps = 3.0;      // full throttle up, altitude mode (MPC_Z_VEL_MAX_UP)
-  double max_descent_mps = 1.5;    // full throttle down (MPC_Z_VEL_MAX_DN)
+  StickShapingParams sticks;                      // roll, pitch and yaw
+  double throttle_deadband = 0.1;                 // the assisted modes' hover band around the centre (MPC_HOLD_DZ)
+  double max_tilt_rad = 25.0 * kRadPerDeg;        // full roll or pitch stick (MPC_MAN_TILT_MAX)
+  double max_yaw_rate_radps = 90.0 * kRadPerDeg;  // full yaw stick (MPC_MAN_Y_MAX)
+  double max_climb_mps = 3.0;                     // full throttle up, altitude mode (MPC_Z_VEL_MAX_UP)
+  double max_descent_mps = 1.5;                   // full throttle down (MPC_Z_VEL_MAX_DN)
   // Altitude mode: the height set point never leads the estimate by more than this (it
   // waits for a vehicle that cannot climb as fast as asked), m.
   double max_height_lead_m = 2.0;
@@ -26,8 +26,8 @@ struct ManualControlParams {
   void Serialize(Archive* a) {
     a->Section("sticks", sticks);
     a->Visit("throttle_deadband", throttle_deadband, "", Range::Below(0, 1));
-    a->Visit("max_tilt_deg", max_tilt_deg, "deg", Range::Above(0, 60));
-    a->Visit("max_yaw_rate_dps", max_yaw_rate_dps, "deg/s", Range::Positive());
+    a->Visit("max_tilt_deg", max_tilt_rad, "deg", Range::Above(0, 60), kRadPerDeg);
+    a->Visit("max_yaw_rate_dps", max_yaw_rate_radps, "deg/s", Range::Positive(), kRadPerDeg);
     a->Visit("max_climb_mps", max_climb_mps, "m/s", Range::Positive());
     a->Visit("max_descent_mps", max_descent_mps, "m/s", Range::Positive());
     a->Visit("max_height_lead_m", max_height_lead_m, "m", Range::Positive());

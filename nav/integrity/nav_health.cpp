@@ -34,8 +34,8 @@ bool SilentSince(msgs::TimeNs last, msgs::TimeNs now, double bound_s) {
 NavHealthMonitor::NavHealthMonitor(const NavHealthParams& params)
     : params_((ValidateParams("nav.health", params), params)),
       baro_stuck_(params.stuck_samples),
-      nis_(static_cast<std::size_t>(params_.nis_window), 0.0),
-      scale_errors_(static_cast<std::size_t>(params_.scale_window), 0.0) {
+      nis_(static_cast<std::size_t>(params_.nis_window)),
+      scale_errors_(static_cast<std::size_t>(params_.scale_window)) {
   imu_stuck_.fill(StuckDetector<1>(params.stuck_samples));
   mag_stuck_.fill(StuckDetector<1>(params.stuck_samples));
 }
@@ -91,11 +91,7 @@ void NavHealthMonitor::OnMag(const msgs::MagSample& mag) {
 
 void NavHealthMonitor::OnMapFixNis(double nis) {
   const double v = std::isfinite(nis) ? std::min(nis, kNisCap) : kNisCap;
-  if (nis_count_ == nis_.size()) nis_sum_ -= nis_[nis_next_];  // full: the oldest leaves
-  nis_[nis_next_] = v;
-  nis_sum_ += v;
-  nis_next_ = (nis_next_ + 1) % nis_.size();
-  nis_count_ = std::min(nis_count_ + 1, nis_.size());
+  nis_.Push(v);
 }
 
 void NavHealthMonitor::OnFrame(const msgs::VisionFrameReport& frame, double height_m) {
@@ -110,12 +106,7 @@ void NavHealthMonitor::OnFrame(const msgs::VisionFrameReport& frame, double heig
     blind_run_ = frame.features < params_.blind_features ? blind_run_ + 1 : 0;
   }
   if (high_enough && frame.fix_scale > 0.0) {
-    const double e = frame.fix_scale - 1.0;
-    if (scale_count_ == scale_errors_.size()) scale_error_sum_ -= scale_errors_[scale_next_];
-    scale_errors_[scale_next_] = e;
-    scale_error_sum_ += e;
-    scale_next_ = (scale_next_ + 1) % scale_errors_.size();
-    scale_count_ = std::min(scale_count_ + 1, scale_errors_.size());
+    scale_errors_.Push(frame.fix_scale - 1.0);
   }
   const bool dark_for_the_flight = reference_dn_ > 0.0 && frame.mean_dn < params_.dark_fraction * reference_dn_;
   const bool exposed_wrong =
@@ -129,14 +120,6 @@ void NavHealthMonitor::OnFrame(const msgs::VisionFrameReport& frame, double heig
                                         : reference_dn_ - std::expm1(-dt / params_.exposure_reference_s) *
                                                               (frame.mean_dn - reference_dn_);
   }
-}
-
-double NavHealthMonitor::scale_error_mean() const {
-  return scale_count_ == 0 ? 0.0 : scale_error_sum_ / static_cast<double>(scale_count_);
-}
-
-double NavHealthMonitor::map_fix_nis_mean() const {
-  return nis_count_ == 0 ? 0.0 : nis_sum_ / static_cast<double>(nis_count_);
 }
 
 double NavHealthMonitor::Rate(double rate, std::int64_t* last, std::int64_t now, double dt_s) const {
@@ -185,7 +168,7 @@ bool NavHealthMonitor::Update(const NavHealthInputs& in) {
       failed |= msgs::kCheckUnfixed;
     }
   }
-  if (static_cast<int>(nis_count_) >= params_.nis_window && map_fix_nis_mean() > params_.nis_mean_bound) {
+  if (nis_.full() && map_fix_nis_mean() > params_.nis_mean_bound) {
     failed |= msgs::kCheckNisInconsistent;
   }
   for (const StuckDetector<1>& d : imu_stuck_) {
@@ -218,8 +201,7 @@ bool NavHealthMonitor::Update(const NavHealthInputs& in) {
   if (in.flying && imu_missing_rate_ > params_.imu_missing_bound_hz) failed |= msgs::kCheckImuIntermittent;
   if (in.flying && ImuNoise(0) > params_.accel_noise_bound_mps2) failed |= msgs::kCheckAccelNoisy;
   if (blind_run_ >= params_.blind_frames) failed |= msgs::kCheckCameraBlind;
-  if (static_cast<int>(scale_count_) >= params_.scale_window &&
-      std::abs(scale_error_mean()) > params_.scale_error_bound) {
+  if (scale_errors_.full() && std::abs(scale_error_mean()) > params_.scale_error_bound) {
     failed |= msgs::kCheckHeightScale;
   }
   if (in.motor_failing) failed |= msgs::kCheckMotor;

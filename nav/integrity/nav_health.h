@@ -21,6 +21,7 @@
 
 #include "nav/integrity/nav_health_params.h"
 #include "nav/integrity/stuck_detector.h"
+#include "nav/integrity/window_mean.h"
 #include "rig/base/msgs/nav_report.h"
 #include "rig/base/msgs/sensors.h"
 #include "rig/base/msgs/time.h"
@@ -64,9 +65,9 @@ class NavHealthMonitor {
   bool Update(const NavHealthInputs& in);
   const msgs::NavHealth& status() const { return status_; }
   // The mean NIS of the window's map fixes (0 before any).
-  double map_fix_nis_mean() const;
+  double map_fix_nis_mean() const { return nis_.mean(); }
   // The mean of the window's alignment scales less 1 (0 before any).
-  double scale_error_mean() const;
+  double scale_error_mean() const { return scale_errors_.mean(); }
 
  private:
   std::string Reason(std::uint32_t failed, const NavHealthInputs& in) const;
@@ -82,9 +83,7 @@ class NavHealthMonitor {
   StuckDetector<1> baro_stuck_;
   std::array<StuckDetector<1>, 3> mag_stuck_;  // each axis: one frozen axis is a stuck sensor
   bool flying_ = false;
-  std::vector<double> nis_;  // a ring of the last nis_window values
-  std::size_t nis_next_ = 0, nis_count_ = 0;
-  double nis_sum_ = 0.0;
+  WindowMean nis_;  // the last nis_window map fixes' NIS
   std::int64_t position_fixes_ = -1, velocity_fixes_ = -1;
   msgs::TimeNs last_position_t_ = -1, last_aid_t_ = -1;
   msgs::TimeNs last_imu_t_ = -1, last_baro_t_ = -1, last_mag_t_ = -1, last_update_t_ = -1;
@@ -100,10 +99,7 @@ class NavHealthMonitor {
   // before the first in flight).
   double reference_dn_ = -1.0;
   msgs::TimeNs reference_t_ = -1;
-  // A ring of the last scale_window alignment scales, less 1.
-  std::vector<double> scale_errors_;
-  std::size_t scale_next_ = 0, scale_count_ = 0;
-  double scale_error_sum_ = 0.0;
+  WindowMean scale_errors_;  // the last scale_window alignment scales, less 1
   // The IMU's noise: per axis (accelerometer, then gyro) the last two samples and the
   // running mean of the squared second difference (6 sigma^2 for white noise).
   std::array<double, 6> imu_prev_{}, imu_prev2_{}, imu_d2_{};

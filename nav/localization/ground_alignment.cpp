@@ -64,6 +64,7 @@ GroundAlignment AlignGround(const std::vector<FeatureMatch>& matches, const Eige
   }
 
   const double ratio = static_cast<double>(a.inliers) / a.matches;
+  a.supported = a.inliers >= params.min_inliers && ratio >= params.min_inlier_ratio;
   if (a.inliers < params.min_inliers) {
     a.reason = "too few inliers (" + std::to_string(a.inliers) + ")";
   } else if (ratio < params.min_inlier_ratio) {

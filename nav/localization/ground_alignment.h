@@ -16,7 +16,10 @@ namespace boomerang::nav {
 struct GroundAlignment {
   bool found = false;     // RANSAC produced a transform
   bool accepted = false;  // ... and it passed the quality test
-  std::string reason;     // why not, when not accepted
+  // ... or at least its inlier part (enough of them, a high enough share), whatever its
+  // scale and rotation: its scale then says something about the height.
+  bool supported = false;
+  std::string reason;  // why not, when not accepted
   double scale = 1.0;
   double angle_rad = 0.0;                                 // counter-clockwise
   Eigen::Vector2d center = Eigen::Vector2d::Zero();       // the point it was fitted about (the pivot)
