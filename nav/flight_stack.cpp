@@ -18,6 +18,8 @@ FlightStack::FlightStack(const FlightStackParams& params)
       motor_monitor_(params.motors),
       lost_(params.mission.lost),
       autopilot_(params.gains.autopilot),
+      manual_(params.manual),
+      position_(params.manual, params.gains.autopilot),
       stabiliser_(params.gains.stabiliser) {
   const double ratio = params.imu_rate_hz / params.filter_rate_hz;
   imu_per_filter_step_ = static_cast<int>(std::lround(ratio));
@@ -65,6 +67,7 @@ const msgs::VisionFrameReport* FlightStack::FinishFrame() {
 void FlightStack::OnVehicleStatus(const msgs::VehicleStatus& status) {
   last_status_t_ = status.t_sample;
   rc_link_ = status.rc_link_ok;
+  return_switch_ = status.return_home_switch;
   thrust_from_status_ = true;
   status_thrust_ratio_ = status.thrust_ratio;
 }
@@ -112,12 +115,20 @@ void FlightStack::RunAutopilot(msgs::TimeNs t) {
   const double thrust_ratio =
       thrust_from_status_ ? status_thrust_ratio_ : ThrustOverHover(motors_.power, params_.gains.stabiliser.hover_power);
   const bool spoofed = vision_ && vision_->spoofing_detected();
-  mission_.Update(estimate_, {gps_fix_ && !spoofed, rc_link_, thrust_ratio < 0.5, spoofed}, t, dt);
+  LinkState link{gps_fix_ && !spoofed, rc_link_, thrust_ratio < 0.5, spoofed};
+  link.rc_mode = rc_.mode;
+  link.return_switch = return_switch_;
+  mission_.Update(estimate_, link, t, dt);
   GuardHeadway(t);
   JudgeHealth(t);
   const MissionOutput& out = mission_.output();
   // On the ground before the climb and after touchdown, the vehicle stands still.
   estimator_.SetStationary(!out.motors_enabled);
+  if (msgs::IsManual(out.state)) {
+    FlyManual(out.state, t);
+    return;
+  }
+  manual_mode_ = msgs::NavState::kIdle;
   autopilot_.SetDestination(out.destination_W);
   control_ = autopilot_.Update(estimate_, t);
   control_.height_m = out.height_setpoint_m;  // the ramped height, straight to the stabiliser
@@ -133,6 +144,27 @@ void FlightStack::RunAutopilot(msgs::TimeNs t) {
     control_.roll = 0.0;
     control_.pitch = 0.0;
   }
+}
+
+void FlightStack::FlyManual(msgs::NavState mode, msgs::TimeNs t) {
+  msgs::RcFrame rc = rc_;
+  if (!rc_link_) {
+    // The receiver has nothing: hold (centred sticks) until the mission decides.
+    rc.roll = rc.pitch = rc.yaw = rc.throttle = 0.0;
+  }
+  if (mode != manual_mode_) {
+    // A switch in flight starts the new mode's set points where the vehicle is.
+    manual_.Reset(estimate_);
+    position_.Reset(estimate_);
+    manual_mode_ = mode;
+  }
+  autopilot_.Reset();  // the return, when it comes, starts its loops afresh
+  if (mode == msgs::NavState::kPosition) {
+    control_ = position_.Update(rc, estimate_, t);
+    return;
+  }
+  rc.mode = mode == msgs::NavState::kStabilized ? msgs::ManualMode::kStabilized : msgs::ManualMode::kAltitude;
+  control_ = manual_.Update(rc, estimate_, t, 1.0 / params_.gains.autopilot.rate_hz);
 }
 
 void FlightStack::GuardHeadway(msgs::TimeNs t) {
@@ -160,7 +192,7 @@ void FlightStack::GuardHeadway(msgs::TimeNs t) {
 void FlightStack::JudgeHealth(msgs::TimeNs t) {
   const msgs::NavState s = mission_.state();
   const bool airborne = s == msgs::NavState::kTakeoff || s == msgs::NavState::kOutbound || s == msgs::NavState::kHold ||
-                        s == msgs::NavState::kReturn || s == msgs::NavState::kDescend;
+                        s == msgs::NavState::kReturn || s == msgs::NavState::kDescend || msgs::IsManual(s);
   const msgs::FilterCounters& c = estimator_.eskf().counters();
   NavHealthInputs in;
   in.t = t;

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "nav/control/manual_control.h"
+#include "nav/control/position_control.h"
 #include "nav/control/ptp_autopilot.h"
 #include "nav/control/stabiliser.h"
 #include "nav/estimation/estimator.h"
@@ -39,7 +41,13 @@ class FlightStack {
     estimator_.OnBaro(baro);
   }
   void OnGps(const msgs::GpsFix& fix);
-  void OnRc(const msgs::RcFrame& rc) { rc_link_ = rc.link_ok; }
+  // /drone/rc: the pilot's sticks and switches (in one stack straight from the receiver;
+  // on a companion forwarded by the flight controller once a pilot flies).
+  void OnRc(const msgs::RcFrame& rc) {
+    rc_ = rc;
+    rc_link_ = rc.link_ok;
+    return_switch_ = rc.return_home_switch;
+  }
   // /drone/camera/1: mapping while the GPS is good, map fixes and odometry once it is not.
   // Returns what the vision made of the frame; null when params.vision.enabled is false.
   const msgs::VisionFrameReport* OnImage(const msgs::Image& image);
@@ -88,6 +96,10 @@ class FlightStack {
   void GuardHeadway(msgs::TimeNs t);
   // The integrity monitor's step; its changes of state are notes in the mission's events.
   void JudgeHealth(msgs::TimeNs t);
+  // The pilot flies (a manual mission state): the sticks to control_, in the mode the
+  // mission is in (stabilized and altitude here as on the flight controller, position on
+  // the estimate).
+  void FlyManual(msgs::NavState mode, msgs::TimeNs t);
   // The sensor and motor failsafes on the monitor's checks: exclude a failing
   // magnetometer or barometer, land in place without the IMU or the barometer, or with a
   // motor failing.
@@ -105,6 +117,8 @@ class FlightStack {
   MotorMonitor motor_monitor_;
   LostPositionGuard lost_;
   PtpAutopilot autopilot_;
+  ManualControl manual_;
+  PositionControl position_;
   Stabiliser stabiliser_;
   std::unique_ptr<VisualNavigation> vision_;
   msgs::NavEstimate estimate_;
@@ -116,7 +130,10 @@ class FlightStack {
   std::int64_t frames_seen_ = 0;
   bool gps_fix_ = false;
   bool rc_link_ = false;
-  bool thrust_from_status_ = false;  // a flight controller reports the thrust (two computers)
+  bool return_switch_ = false;
+  msgs::RcFrame rc_;                                    // the last frame the receiver heard
+  msgs::NavState manual_mode_ = msgs::NavState::kIdle;  // the manual mode flown last (kIdle: none)
+  bool thrust_from_status_ = false;                     // a flight controller reports the thrust (two computers)
   double status_thrust_ratio_ = 0.0;
   msgs::TimeNs last_status_t_ = -1;  // the flight controller's last status (two computers)
   msgs::TimeNs initialized_at_ = -1;

@@ -2,6 +2,7 @@
 // Everything the flight stack is configured with (nav/flight_stack.h): a params-only header,
 // so a scenario can hold one without pulling in the nav stack.
 #include "nav/control/gain_profile.h"
+#include "nav/control/manual_control_params.h"
 #include "nav/estimation/estimator_params.h"
 #include "nav/integrity/motor_monitor_params.h"
 #include "nav/integrity/nav_health_params.h"
@@ -18,6 +19,7 @@ struct FlightStackParams {
   VisualNavigationParams vision;  // off unless the rig turns it on with the camera
   NavHealthParams health;         // the integrity monitor (`nav.health:`)
   MotorMonitorParams motors;      // motor-failure detection (`nav.motors:`)
+  ManualControlParams manual;     // the pilot's modes (`control.manual:`)
   // The filter propagates at this rate on the mean of the IMU samples in between (PX4's
   // EKF2 does the same): covariance propagation at 1 kHz would cost more than the
   // physics. Must divide the IMU rate.

@@ -22,12 +22,17 @@ else()
   set(BOOMERANG_RENDER_LIB "")
 endif()
 
+# Scripted pilots' stick timelines (CSV): read when a scenario is loaded.
+boomerang_library(boomerang_pilot
+  SOURCES pilot/stick_timeline.cpp
+  LINKS boomerang_base)
+
 # Scenario files -> Params (the only place YAML meets the modules' Params). It uses the
 # renderer's camera model to give the nav its camera intrinsics.
 boomerang_library(boomerang_scenario
   SOURCES config/scenario_config.cpp config/scenario_keys.cpp config/sensor_scales.cpp faults/fault_params.cpp
   LINKS boomerang_config boomerang_render_config boomerang_physics boomerang_sensors boomerang_nav
-        boomerang_nav_flight_controller boomerang_link ${BOOMERANG_RENDER_LIB})
+        boomerang_nav_flight_controller boomerang_link boomerang_pilot ${BOOMERANG_RENDER_LIB})
 target_compile_definitions(boomerang_scenario PRIVATE BOOMERANG_WITH_EGL=$<BOOL:${BOOMERANG_WITH_EGL}>)
 # The companion's compute profiles (docs/timing.md): data files, built in so that a
 # scenario anywhere finds them.
@@ -39,7 +44,7 @@ boomerang_embed_text(boomerang_scenario ../data/compute/jetson_tx2.yaml boomeran
 boomerang_library(boomerang_rig
   SOURCES trial.cpp ${BOOMERANG_CAMERA_TASK} flight_metrics.cpp flight_outputs.cpp trajectory_recorder.cpp trajectory_plot.cpp plot_axes.cpp vision_log.cpp
           timing_log.cpp two_computers.cpp ending.cpp companion/compute_model.cpp companion/frame_pipeline.cpp
-          faults/fault_injector.cpp faults/fault_severity.cpp pilot/stick_timeline.cpp
+          faults/fault_injector.cpp faults/fault_severity.cpp
   LINKS boomerang_rig_core boomerang_scenario boomerang_physics boomerang_sensors boomerang_nav
         boomerang_nav_flight_controller boomerang_link ${BOOMERANG_RENDER_LIB}
         nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio)

@@ -3,6 +3,7 @@
 // rig/config/scenario_config.h; nothing here knows YAML.
 #include <Eigen/Core>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,8 @@
 #include "rig/companion/timing_params.h"
 #include "rig/faults/fault_params.h"
 #include "rig/link/serial_link_params.h"
+#include "rig/pilot/pilot_params.h"
+#include "rig/pilot/stick_timeline.h"
 
 namespace boomerang::rig {
 
@@ -146,6 +149,10 @@ struct Scenario {
   nav::FlightControllerParams flight_controller;
   // Injected faults (rig/faults/fault_params.h, docs/faults.md), in the order they act.
   std::vector<FaultParams> faults;
+  // Who flies the sticks before the jam (docs/pilot.md); the timeline read when the
+  // scenario is loaded (null without a pilot), shared by the trials that fly it.
+  PilotParams pilot;
+  std::shared_ptr<const StickTimeline> stick_timeline;
 
   // The keys of the scenario's top level itself; each section has its own list, bound by
   // LoadScenario (rig/config/scenario_config.cpp), and documented by `boomerang params`.

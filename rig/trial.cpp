@@ -18,6 +18,7 @@
 #include "rig/clock.h"
 #include "rig/faults/fault_injector.h"
 #include "rig/flight_metrics.h"
+#include "rig/pilot/scripted_pilot.h"
 #include "rig/rate.h"
 #include "rig/state_hash.h"
 #include "rig/two_computers.h"
@@ -101,6 +102,7 @@ struct Trial::Impl {
       delayed_camera_topic = std::make_unique<Topic<msgs::Image>>(
           topics::kCamera, LatencyTicks(msgs::FromSeconds(s.timing.compute.camera_latency_s), clock.tick_ns()), 64);
     }
+    if (s.stick_timeline) pilot = std::make_unique<ScriptedPilot>(s.stick_timeline, s.pilot.interpolation);
     if (camera) timing.Reserve(static_cast<std::size_t>(s.duration_s * (two ? 300.0 : s.camera.params.rate_hz)) + 1);
   }
 
@@ -230,7 +232,8 @@ struct Trial::Impl {
       if (faults.Gps(&m)) gps_topic.Publish(m, tick);
     }
     if (rc_rate.Due(tick)) {
-      msgs::RcFrame m = rc.Sample(tr, jammer.JamsRc(tr.p_WB, t), false);
+      const msgs::RcFrame sent = pilot ? pilot->Transmit(t) : msgs::RcFrame{};
+      msgs::RcFrame m = rc.Sample(tr, jammer.JamsRc(tr.p_WB, t), sent);
       if (faults.Rc(&m)) rc_topic.Publish(m, tick);
     }
   }
@@ -544,6 +547,7 @@ struct Trial::Impl {
   TimingLog timing;
   // Two computers only (timing.profile pc or jetson_tx2).
   std::unique_ptr<TwoComputers> two;
+  std::unique_ptr<ScriptedPilot> pilot;  // the scenario's, if it has one
   std::unique_ptr<physics::Imu> companion_imu;
   std::unique_ptr<Topic<msgs::ImuSample>> companion_imu_topic;
   std::unique_ptr<Topic<msgs::Image>> delayed_camera_topic;

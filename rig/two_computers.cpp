@@ -29,6 +29,7 @@ std::vector<link::LinkBudgetEntry> CrossingTopics(const Scenario& s, bool with_i
       {topics::kControl, up, s.nav.gains.autopilot.rate_hz, wire::kControlBytes},
       {topics::kStatusRos, up, s.timing.status_rate_hz, wire::kNavStatusBytes},
   };
+  if (s.pilot.enabled()) t.push_back({topics::kRc, down, s.timing.rc_forward_rate_hz, wire::kRcBytes});
   if (with_imu) t.push_back({topics::kImu, down, s.sensors.imu.rate_hz, wire::kImuBytes});
   return t;
 }
@@ -46,12 +47,14 @@ TwoComputers::TwoComputers(const Scenario& s, std::uint64_t seed, nav::FlightSta
       vehicle_status_(topics::kStatusDrone, wire::kVehicleStatusBytes),
       control_(topics::kControl, wire::kControlBytes),
       nav_status_(topics::kStatusRos, wire::kNavStatusBytes),
+      rc_(topics::kRc, wire::kRcBytes),
       compute_(s.timing.compute, s.timing.compute_scale, s.camera.params.width * s.camera.params.height),
       pipeline_(compute_, companion, log),
       stabiliser_rate_("stabiliser", s.nav.gains.stabiliser.rate_hz, s.physics_rate_hz),
       autopilot_rate_("autopilot", s.nav.gains.autopilot.rate_hz, s.physics_rate_hz),
       status_rate_("status", s.timing.status_rate_hz, s.physics_rate_hz),
-      rotation_rate_("rotation", s.timing.rotation_rate_hz, s.physics_rate_hz) {}
+      rotation_rate_("rotation", s.timing.rotation_rate_hz, s.physics_rate_hz),
+      rc_forward_rate_("rc_forward", s.timing.rc_forward_rate_hz, s.physics_rate_hz) {}
 
 template <class Msg>
 void TwoComputers::Send(link::LinkedTopic<Msg>& topic, const Msg& m, msgs::TimeNs t, link::SerialLink& wire) {
@@ -95,6 +98,11 @@ void TwoComputers::OnBaro(const msgs::BaroSample& m, msgs::TimeNs t) {
   Send(baro_, m, t, down_);
 }
 
+void TwoComputers::OnRc(const msgs::RcFrame& m) {
+  fc_.OnRc(m);
+  pilot_seen_ = pilot_seen_ || (m.link_ok && m.mode != msgs::ManualMode::kAuto);
+}
+
 void TwoComputers::OnGps(const msgs::GpsFix& m, msgs::TimeNs t) { Send(position_, m, t, down_); }
 
 const msgs::MotorCommand* TwoComputers::StepFlightController(std::int64_t tick, msgs::TimeNs t) {
@@ -102,6 +110,7 @@ const msgs::MotorCommand* TwoComputers::StepFlightController(std::int64_t tick, 
   nav_status_.Deliver(t, [this](const msgs::NavStatus& s) { fc_.OnNavStatus(s); });
   if (status_rate_.Due(tick)) Send(vehicle_status_, fc_.Status(t), t, down_);
   if (rotation_rate_.Due(tick)) Send(rotation_, fc_.Rotation(t), t, down_);
+  if (pilot_seen_ && rc_forward_rate_.Due(tick)) Send(rc_, fc_.rc(), t, down_);
   return stabiliser_rate_.Due(tick) ? &fc_.RunStabiliser(t) : nullptr;
 }
 
@@ -110,6 +119,7 @@ const msgs::VisionFrameReport* TwoComputers::StepCompanion(std::int64_t tick, ms
   baro_.Deliver(t, [this](const msgs::BaroSample& m) { companion_.OnBaro(m); });
   position_.Deliver(t, [this](const msgs::GpsFix& m) { companion_.OnGps(m); });
   vehicle_status_.Deliver(t, [this](const msgs::VehicleStatus& m) { companion_.OnVehicleStatus(m); });
+  rc_.Deliver(t, [this](const msgs::RcFrame& m) { companion_.OnRc(m); });
   rotation_.Deliver(t, [this](const msgs::Vector3Stamped& m) { fc_rotation_ = m; });
   const msgs::VisionFrameReport* frame = pipeline_.Poll(t);
   if (autopilot_rate_.Due(tick)) {

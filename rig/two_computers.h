@@ -8,7 +8,9 @@
 //     vision, the map, the ESKF, the mission and the autopilot (nav::FlightStack)
 //   the serial link between them (rosserial on a UART or USB CDC): the barometer,
 //     magnetometer, GPS fix (/drone/position), /drone/rotation and /drone/status/drone go
-//     down to the companion; /drone/control and /drone/status/ros go up to the FC.
+//     down to the companion, and /drone/rc once a pilot flies (the position mode and the
+//     mission need the sticks and the mode switch); /drone/control and
+//     /drone/status/ros go up to the FC.
 // Every crossing message is a row of timing.csv; so is every camera frame.
 #include <cstdint>
 #include <memory>
@@ -33,7 +35,8 @@ namespace boomerang::rig {
 
 // The topics that cross the link in a scenario, with their rates and sizes: what
 // TwoComputers sends, for the link budget (`boomerang link-budget`, timing.md).
-// `with_imu`: add the 1 kHz IMU that does not cross, to show why.
+// `with_imu`: add the 1 kHz IMU that does not cross, to show why. /drone/rc is among them
+// when the scenario has a pilot.
 std::vector<link::LinkBudgetEntry> CrossingTopics(const Scenario& s, bool with_imu = false);
 
 class TwoComputers {
@@ -47,7 +50,10 @@ class TwoComputers {
   void OnMag(const msgs::MagSample& m, msgs::TimeNs t);
   void OnBaro(const msgs::BaroSample& m, msgs::TimeNs t);
   void OnGps(const msgs::GpsFix& m, msgs::TimeNs t);
-  void OnRc(const msgs::RcFrame& m) { fc_.OnRc(m); }
+  // The receiver's frame, to the FC. From the first frame whose mode switch is off auto
+  // (a pilot flies) the FC forwards its newest at timing.rc_forward_rate_hz; without a
+  // pilot nothing of the sticks crosses.
+  void OnRc(const msgs::RcFrame& m);
   // A camera frame in the companion's memory (after the camera's latency).
   void OnFrame(const msgs::Image& frame, msgs::TimeNs t) { pipeline_.OnArrival(frame, t); }
 
@@ -87,9 +93,11 @@ class TwoComputers {
   link::LinkedTopic<msgs::VehicleStatus> vehicle_status_;
   link::LinkedTopic<msgs::AttitudeHeightCommand> control_;
   link::LinkedTopic<msgs::NavStatus> nav_status_;
+  link::LinkedTopic<msgs::RcFrame> rc_;
+  bool pilot_seen_ = false;
   ComputeModel compute_;
   FramePipeline pipeline_;
-  TaskRate stabiliser_rate_, autopilot_rate_, status_rate_, rotation_rate_;
+  TaskRate stabiliser_rate_, autopilot_rate_, status_rate_, rotation_rate_, rc_forward_rate_;
   msgs::Vector3Stamped fc_rotation_;
 };
 

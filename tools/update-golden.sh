@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Rewrites the golden state hashes from the current binary. Run it only when the
 # simulated path changed on purpose, and say why in the commit that changes the files.
-#   data/golden/state_hashes.json         hover, ptp_step, jammer_loiter (no camera)
+#   data/golden/state_hashes.json         hover, ptp_step, jammer_loiter, manual_hover (no camera)
 #   data/golden/camera_state_hashes.json  the camera scenarios, keyed by the EGL backend
 #                                         that drew them; other backends' entries are kept
 # Usage: tools/update-golden.sh [BINARY] [--camera-only]
@@ -19,12 +19,12 @@ for arg in "$@"; do
 done
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 
-plain=(hover ptp_step jammer_loiter)
+plain=(hover ptp_step jammer_loiter manual_hover)
 camera=(return_home_generated no_gps_from_start)
 if [[ $("$B" main-scenario) == *return_home_autzen* ]]; then
-  camera+=(return_home_autzen return_home_spoofed return_home_autzen_jetson)
+  camera+=(return_home_autzen return_home_spoofed return_home_autzen_jetson manual_fig1_autzen)
 else
-  echo "update-golden: no Autzen data pack: return_home_autzen, return_home_spoofed and return_home_autzen_jetson are not pinned" >&2
+  echo "update-golden: no Autzen data pack: return_home_autzen, return_home_spoofed, return_home_autzen_jetson and manual_fig1_autzen are not pinned" >&2
 fi
 flights=("${camera[@]}")
 ((camera_only)) || flights+=("${plain[@]}")

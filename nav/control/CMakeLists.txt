@@ -9,4 +9,6 @@ boomerang_library(boomerang_nav_control
     ptp_autopilot.cpp
     gain_profile.cpp
     stick_shaping.cpp
+    manual_control.cpp
+    position_control.cpp
   LINKS boomerang_base Eigen3::Eigen)

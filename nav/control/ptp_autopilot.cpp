@@ -89,13 +89,52 @@ msgs::AttitudeHeightCommand PtpAutopilot::Update(const msgs::NavEstimate& est, m
     return cmd;
   }
 
-  const double dt = dt_;
-  const double ps = p.position_scale, ss = p.speed_scale, acs = p.accel_scale;
+  const double ps = p.position_scale, ss = p.speed_scale;
   // Position loops -> horizontal speed setpoint, capped in m/s.
-  Eigen::Vector2d v_sp(x_position_.Update(destination_.x() * ps, est.p_WB.x() * ps, dt) / ss,
-                       north_position_.Update(destination_.y() * ps, est.p_WB.y() * ps, dt) / ss);
+  Eigen::Vector2d v_sp(x_position_.Update(destination_.x() * ps, est.p_WB.x() * ps, dt_) / ss,
+                       north_position_.Update(destination_.y() * ps, est.p_WB.y() * ps, dt_) / ss);
   const double v_norm = v_sp.norm();
   if (v_norm > p.max_speed_mps) v_sp *= p.max_speed_mps / v_norm;
+  FlySpeed(v_sp, est, &cmd);
+  return cmd;
+}
+
+void PtpAutopilot::HoldAt(const Eigen::Vector3d& p_W) {
+  destination_ = p_W;
+  has_destination_ = true;
+  x_position_.Reset();
+  north_position_.Reset();
+}
+
+msgs::AttitudeHeightCommand PtpAutopilot::UpdateSpeed(const Eigen::Vector2d& v_sp_W, const msgs::NavEstimate& est,
+                                                      msgs::TimeNs t) {
+  if (latch_yaw_) {
+    yaw_sp_ = params_.yaw_mode == PtpYawMode::kFixed ? params_.yaw_rad : YawZyx(est.q_WB);
+    latch_yaw_ = false;
+  }
+  msgs::AttitudeHeightCommand cmd;
+  cmd.t_sample = t;
+  cmd.yaw = WrapAngle(yaw_sp_);
+  cmd.height_m = est.p_WB.z();
+  has_destination_ = false;  // a destination, when one comes, starts its position loops afresh
+  x_position_.Reset();
+  north_position_.Reset();
+  if (!est.position_valid) {
+    Reset();
+    return cmd;
+  }
+  Eigen::Vector2d v_sp = v_sp_W;
+  const double v_norm = v_sp.norm();
+  if (v_norm > params_.max_speed_mps) v_sp *= params_.max_speed_mps / v_norm;
+  FlySpeed(v_sp, est, &cmd);
+  return cmd;
+}
+
+void PtpAutopilot::FlySpeed(const Eigen::Vector2d& v_sp, const msgs::NavEstimate& est,
+                            msgs::AttitudeHeightCommand* cmd) {
+  const PtpAutopilotParams& p = params_;
+  const double dt = dt_;
+  const double ss = p.speed_scale, acs = p.accel_scale;
   // Speed loops -> acceleration setpoints (accel units). Their integrals stand still while
   // the tilt limit cut the last command, so they do not wind up during the long
   // acceleration of a big step, nor skew its direction.
@@ -112,8 +151,7 @@ msgs::AttitudeHeightCommand PtpAutopilot::Update(const msgs::NavEstimate& est, m
   tilt_limited_ = a_norm > a_max;
   if (tilt_limited_) a_cmd *= a_max / a_norm;
   accel_command_ = a_cmd;
-  AccelToTilt(a_cmd, YawZyx(est.q_WB), &cmd.roll, &cmd.pitch);
-  return cmd;
+  AccelToTilt(a_cmd, YawZyx(est.q_WB), &cmd->roll, &cmd->pitch);
 }
 
 }  // namespace boomerang::nav

@@ -34,6 +34,16 @@ class PtpAutopilot {
 
   void Reset();
 
+  // The position-mode pair (nav/control/position_control.h):
+  // one step of the speed and acceleration loops toward a horizontal speed set point
+  // (ENU m/s, capped at max_speed_mps), without a destination (the position loops are
+  // reset and the next destination starts them afresh); the yaw as Update holds it, the
+  // height the estimate's (the caller sets its own).
+  msgs::AttitudeHeightCommand UpdateSpeed(const Eigen::Vector2d& v_sp_W, const msgs::NavEstimate& est, msgs::TimeNs t);
+  // A destination set without resetting the speed and acceleration loops: the switch from
+  // UpdateSpeed to holding a position keeps the wind's trim in the speed loops' integrals.
+  void HoldAt(const Eigen::Vector3d& p_W);
+
   // The cap on the commanded tilt from now on (the headway guard raises it in a strong
   // wind), rad; params().max_tilt_rad until then. Above it, the speed loops' integral
   // is no longer capped (the wind's trim may use the whole allowance).
@@ -46,6 +56,9 @@ class PtpAutopilot {
   double dt() const { return dt_; }
 
  private:
+  // The speed and acceleration loops: v_sp (ENU m/s) to cmd's roll and pitch.
+  void FlySpeed(const Eigen::Vector2d& v_sp, const msgs::NavEstimate& est, msgs::AttitudeHeightCommand* cmd);
+
   PtpAutopilotParams params_;
   double dt_;
   double max_tilt_rad_;

@@ -3,5 +3,5 @@
 # nav's control and estimation parts only: it sees its sensors and the companion's
 # commands, never the truth.
 boomerang_library(boomerang_nav_flight_controller
-  SOURCES ahrs.cpp height_filter.cpp command_failsafe.cpp flight_controller.cpp manual_control.cpp
+  SOURCES ahrs.cpp height_filter.cpp command_failsafe.cpp flight_controller.cpp
   LINKS boomerang_nav_control boomerang_nav_estimation boomerang_base Eigen3::Eigen)

@@ -22,7 +22,8 @@ FlightController::FlightController(const FlightControllerParams& params)
       ahrs_(params_.ahrs),
       height_(params_.height),
       failsafe_(params_.failsafe),
-      stabiliser_(params_.stabiliser) {}
+      stabiliser_(params_.stabiliser),
+      manual_(params_.manual) {}
 
 void FlightController::OnImu(const msgs::ImuSample& imu) {
   latest_t_ = std::max(latest_t_, imu.t_sample);
@@ -54,6 +55,7 @@ void FlightController::OnControl(const msgs::AttitudeHeightCommand& cmd) {
 void FlightController::OnNavStatus(const msgs::NavStatus& status) {
   latest_t_ = std::max(latest_t_, status.t_sample);
   companion_health_ = status.health;
+  companion_state_ = status.state;
   const bool enabled = msgs::MotorsEnabledIn(status.state);
   if (enabled && !armed_) armed_t_ = status.t_sample;
   if (!enabled && armed_) failsafe_.Reset();
@@ -74,6 +76,15 @@ const msgs::MotorCommand& FlightController::RunStabiliser(msgs::TimeNs t) {
     Disarmed();
     return motors_;
   }
+  const bool pilot = msgs::IsManual(companion_state_) && rc_.link_ok &&
+                     (rc_.mode == msgs::ManualMode::kStabilized || rc_.mode == msgs::ManualMode::kAltitude);
+  if (pilot) {
+    FlyPilot(t);
+    motors_ = stabiliser_.Update(estimate_, flown_, t);
+    thrust_ratio_ = ThrustOverHover(motors_.power, params_.stabiliser.hover_power);
+    return motors_;
+  }
+  manual_mode_ = msgs::ManualMode::kAuto;
   // Until the first command the timer runs from arming: a link dead from the start trips it.
   const msgs::TimeNs last_valid_t = has_command_ ? std::max(armed_t_, command_.t_sample) : armed_t_;
   // Keep the yaw the companion last asked for; with none, the one the vehicle has.
@@ -101,6 +112,15 @@ const msgs::MotorCommand& FlightController::RunStabiliser(msgs::TimeNs t) {
   motors_ = stabiliser_.Update(estimate_, flown_, t);
   thrust_ratio_ = ThrustOverHover(motors_.power, params_.stabiliser.hover_power);
   return motors_;
+}
+
+void FlightController::FlyPilot(msgs::TimeNs t) {
+  if (rc_.mode != manual_mode_) {
+    // A switch in flight starts the new mode's set points where the vehicle is.
+    manual_.Reset(estimate_);
+    manual_mode_ = rc_.mode;
+  }
+  flown_ = manual_.Update(rc_, estimate_, t, 1.0 / params_.stabiliser.rate_hz);
 }
 
 msgs::VehicleStatus FlightController::Status(msgs::TimeNs t) const {

@@ -8,10 +8,17 @@
 // /drone/status/ros (MotorsEnabledIn), reports /drone/status/drone and /drone/rotation,
 // and when the commands stop it takes over (CommandFailsafe): level, hold, descend, land.
 //
+// The pilot (docs/pilot.md): while the companion's mission is in a manual mode and the
+// RC link is up, an RC mode switch on stabilized or altitude is flown here, from the
+// sticks on the FC's own estimate (ManualControl), with no link in the loop; position
+// needs the companion's estimate, so the FC flies the companion's command then, as in
+// the automatic modes. The command-loss failsafe waits while the pilot flies.
+//
 // It never sees the companion's estimate: only commands and the mission mode cross the
 // link. Like FlightStack it flies what it is given; the companion's mission holds the
 // vehicle level and its autopilot reset on the ground, the failsafe does so for its own
 // descent.
+#include "nav/control/manual_control.h"
 #include "nav/control/stabiliser.h"
 #include "nav/flight_controller/ahrs.h"
 #include "nav/flight_controller/command_failsafe.h"
@@ -34,6 +41,8 @@ class FlightController {
   void OnMag(const msgs::MagSample& mag) { ahrs_.OnMag(mag); }
   void OnBaro(const msgs::BaroSample& baro);
   void OnRc(const msgs::RcFrame& rc) { rc_ = rc; }
+  // The newest RC frame (what the FC forwards to the companion once a pilot flies).
+  const msgs::RcFrame& rc() const { return rc_; }
   // /drone/control from the companion, in arrival order. Valid: finite angles and height,
   // a thrust cap >= 0 (or +inf), sampled no earlier than the last valid one; an invalid
   // one is dropped, and does not feed the failsafe's timer.
@@ -59,6 +68,8 @@ class FlightController {
   // The command flown at the last RunStabiliser (the companion's, or the failsafe's).
   const msgs::AttitudeHeightCommand& flown_command() const { return flown_; }
   CommandFailsafeState failsafe_state() const { return failsafe_.state(); }
+  // The pilot flew the last RunStabiliser's command (stabilized or altitude, on the FC).
+  bool pilot_flies() const { return manual_mode_ != msgs::ManualMode::kAuto; }
   bool armed() const { return armed_; }
   double thrust_ratio() const { return thrust_ratio_; }
 
@@ -69,12 +80,17 @@ class FlightController {
 
  private:
   void Disarmed();
+  // Stabilized or altitude, on the FC's own estimate: the pilot's sticks to flown_.
+  void FlyPilot(msgs::TimeNs t);
 
   FlightControllerParams params_;
   MahonyAhrs ahrs_;
   HeightFilter height_;
   CommandFailsafe failsafe_;
   Stabiliser stabiliser_;
+  ManualControl manual_;
+  msgs::ManualMode manual_mode_ = msgs::ManualMode::kAuto;  // the mode the pilot flew last; kAuto: none
+  msgs::NavState companion_state_ = msgs::NavState::kIdle;
   msgs::NavEstimate estimate_;
   msgs::AttitudeHeightCommand command_;  // the newest valid one
   msgs::AttitudeHeightCommand flown_;

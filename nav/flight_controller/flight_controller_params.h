@@ -1,6 +1,7 @@
 #pragma once
 // Everything the flight controller is configured with (nav/flight_controller/flight_controller.h):
 // a params-only header, so a scenario can hold one without pulling in the node.
+#include "nav/control/manual_control_params.h"
 #include "nav/control/stabiliser_params.h"
 #include "nav/flight_controller/ahrs_params.h"
 #include "nav/flight_controller/command_failsafe_params.h"
@@ -17,6 +18,9 @@ struct FlightControllerParams {
   // the `control:` section) in, so this is no key of this section; the Stabiliser checks
   // it when the node is built.
   StabiliserParams stabiliser;
+  // The stabilized and altitude modes: the scenario's `control.manual:` (the same
+  // sticks as the companion's position mode), copied in by the rig; no key here.
+  ManualControlParams manual;
 
   // The YAML's `flight_controller:` mapping.
   template <class Archive>

@@ -14,7 +14,7 @@ constexpr double kTouchdownGapMarginM = 0.5;
 using msgs::NavState;
 
 Mission::Mission(const MissionParams& params)
-    : params_((ValidateParams("mission", params), params)), land_(params.land) {
+    : params_((ValidateParams("mission", params), params)), land_(params.land), breadcrumbs_(params.retrace_spacing_m) {
   events_.reserve(32);
 }
 
@@ -83,19 +83,72 @@ void Mission::StartReturn(const msgs::NavEstimate& est, msgs::TimeNs t, std::str
   // The heights planned without a failsafe's climb (FlyTo adds it while it lasts).
   const double height = std::max(out_.destination_W.z(), est.p_WB.z()) - climb_m_;
   return_path_.clear();
-  if (params_.return_route == ReturnRoute::kRetrace) {
+  if (params_.return_route == ReturnRoute::kRetrace) PlanRetrace(height);
+  return_path_.push_back(FromHome(Eigen::Vector3d(0.0, 0.0, height)));
+  return_index_ = 0;
+  home_reached_t_ = -1;
+  FlyTo(return_path_[0]);
+  Transition(NavState::kReturn, t, std::move(reason));
+}
+
+void Mission::PlanRetrace(double height) {
+  if (!piloted_) {
     // The waypoints reached so far, last first, at the return height.
     const std::size_t passed = std::min(waypoint_, params_.route.size());
     for (std::size_t i = passed; i-- > 0;) {
       const Eigen::Vector3d w = params_.route[i].p_W;
       return_path_.push_back(FromHome(Eigen::Vector3d(w.x(), w.y(), height)));
     }
+    return;
   }
-  return_path_.push_back(FromHome(Eigen::Vector3d(0.0, 0.0, height)));
-  return_index_ = 0;
-  home_reached_t_ = -1;
-  FlyTo(return_path_[0]);
-  Transition(NavState::kReturn, t, std::move(reason));
+  // The path flown, thinned, last first; without its ends (where the vehicle is, and the
+  // take-off point, which the return ends on anyway).
+  const std::vector<Eigen::Vector2d> flown = breadcrumbs_.Polyline(params_.retrace_tolerance_m);
+  for (std::size_t i = flown.size(); i-- > 0;) {
+    if (i == 0 || i + 1 == flown.size()) continue;
+    return_path_.push_back(Eigen::Vector3d(flown[i].x(), flown[i].y(), height));
+  }
+}
+
+void Mission::FollowPilot(const LinkState& link, const msgs::NavEstimate& est, msgs::TimeNs t) {
+  const NavState s = out_.state;
+  const bool manual = msgs::IsManual(s);
+  if (!link.rc_link) {
+    // The pilot's link alone gone (the GPS still good, or on_jam: continue): PX4's RC-loss
+    // return. Both gone is the jammer's (DetectJamming) until it has decided.
+    if (!manual || (!link.gps_fix && !jammed_)) {
+      rc_lost_since_ = -1;
+      return;
+    }
+    if (rc_lost_since_ < 0) rc_lost_since_ = t;
+    if (msgs::ToSeconds(t - rc_lost_since_) >= params_.jam_confirm_s) {
+      StartReturn(est, t, "RC lost while the pilot flew: returning home");
+    }
+    return;
+  }
+  rc_lost_since_ = -1;
+  if (link.return_switch) {
+    StartReturn(est, t, "pilot: return switch: returning home");
+    return;
+  }
+  NavState to = s;
+  switch (link.rc_mode) {
+    case msgs::ManualMode::kStabilized:
+      to = NavState::kStabilized;
+      break;
+    case msgs::ManualMode::kAltitude:
+      to = NavState::kAltitude;
+      break;
+    case msgs::ManualMode::kPosition:
+      to = NavState::kPosition;
+      break;
+    case msgs::ManualMode::kAuto:
+      if (manual) StartReturn(est, t, "pilot: switched to auto: returning home");
+      return;
+  }
+  if (to == s) return;
+  piloted_ = true;
+  Transition(to, t, std::string("pilot: ") + msgs::ToString(to) + " mode");
 }
 
 void Mission::DetectJamming(const LinkState& link, const msgs::NavEstimate& est, msgs::TimeNs t) {
@@ -121,7 +174,9 @@ void Mission::DetectJamming(const LinkState& link, const msgs::NavEstimate& est,
     case JamAction::kReturnHome:
       StartReturn(est, t,
                   std::string("jammed: ") + what + ", returning home" +
-                      (params_.return_route == ReturnRoute::kRetrace ? " over the outbound route" : " directly"));
+                      (params_.return_route == ReturnRoute::kDirect ? " directly"
+                       : piloted_                                   ? " over the path flown"
+                                                                    : " over the outbound route"));
       break;
   }
 }
@@ -158,7 +213,12 @@ const MissionOutput& Mission::Update(const msgs::NavEstimate& est, const LinkSta
     StartDescent(est, t, "mission time limit reached: landing in place", msgs::LandingReason::kTimeLimit);
     return out_;
   }
-  if (s == NavState::kTakeoff || s == NavState::kOutbound) DetectJamming(link, est, t);
+  const bool before_return = s == NavState::kTakeoff || s == NavState::kOutbound || msgs::IsManual(s);
+  if (before_return) {
+    breadcrumbs_.Add(est.p_WB.head<2>());
+    DetectJamming(link, est, t);
+    if (out_.state == s) FollowPilot(link, est, t);
+  }
 
   switch (out_.state) {
     case NavState::kTakeoff:
@@ -201,6 +261,15 @@ const MissionOutput& Mission::Update(const msgs::NavEstimate& est, const LinkSta
       if (home_reached_t_ < 0) home_reached_t_ = t;
       if (msgs::ToSeconds(t - home_reached_t_) >= params_.home_hold_s)
         StartDescent(est, t, "home reached: landing", msgs::LandingReason::kHome);
+      break;
+    case NavState::kStabilized:
+    case NavState::kAltitude:
+    case NavState::kPosition:
+      // The sticks fly; the heights and the target follow the vehicle, so the return,
+      // when it comes, starts from where the vehicle is.
+      out_.destination_W =
+          Eigen::Vector3d(est.p_WB.x(), est.p_WB.y(), std::min(est.p_WB.z(), max_height_m_) + climb_m_);
+      out_.height_setpoint_m = est.p_WB.z();
       break;
     case NavState::kDescend: {
       const LandDetection& land = land_.Update(est, out_.height_setpoint_m, out_.destination_W.z(), link.low_thrust, t);

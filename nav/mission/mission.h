@@ -1,15 +1,25 @@
 #pragma once
 // The mission state machine (PX4 "navigator" style): pure logic over the estimate and
 // link state. Every mode change is recorded as an event with its reason.
+//
+// The pilot (docs/pilot.md): before the return, an RC mode switch on stabilized,
+// altitude or position puts the mission in that manual state (the sticks fly; the mission
+// only watches and drops breadcrumbs). It hands over to the autopilot's return when the
+// link is jammed (on_jam), when the pilot flips the return switch (also on a planned
+// route), when the switch goes back to auto (a scripted flight's end), or when the RC
+// link alone is lost for jam_confirm_s while the pilot flies. A return is never given
+// back to the sticks.
 #include <Eigen/Core>
 #include <limits>
 #include <string>
 #include <vector>
 
+#include "nav/mission/breadcrumbs.h"
 #include "nav/mission/land_detector.h"
 #include "nav/mission/mission_params.h"
 #include "rig/base/msgs/estimate.h"
 #include "rig/base/msgs/nav_report.h"
+#include "rig/base/msgs/sensors.h"
 #include "rig/base/msgs/status.h"
 #include "rig/base/msgs/time.h"
 
@@ -24,6 +34,10 @@ struct LinkState {
   // The nav caught the GPS lying (its fixes disagree with the camera's map): counts as
   // jammed at once.
   bool gps_spoofed = false;
+  // The pilot's mode switch and return-home switch, as the RC link last carried them
+  // (meaningful while rc_link).
+  msgs::ManualMode rc_mode = msgs::ManualMode::kAuto;
+  bool return_switch = false;
 };
 
 struct MissionOutput {
@@ -90,6 +104,10 @@ class Mission {
   void StartDescent(const msgs::NavEstimate& est, msgs::TimeNs t, std::string reason, msgs::LandingReason why);
   void DetectJamming(const LinkState& link, const msgs::NavEstimate& est, msgs::TimeNs t);
   void StartReturn(const msgs::NavEstimate& est, msgs::TimeNs t, std::string reason);
+  // The pilot's switches, before the return: a manual mode, the return switch, auto again.
+  void FollowPilot(const LinkState& link, const msgs::NavEstimate& est, msgs::TimeNs t);
+  // The way back for return_route: retrace, nearest first, at `height`.
+  void PlanRetrace(double height);
 
   MissionParams params_;
   LandDetector land_;
@@ -100,6 +118,9 @@ class Mission {
   msgs::TimeNs start_t_ = 0;
   msgs::TimeNs reached_t_ = -1;  // when the current target was first reached, -1 = not yet
   msgs::TimeNs links_lost_since_ = -1;
+  msgs::TimeNs rc_lost_since_ = -1;  // the RC link down while the pilot flies, since
+  bool piloted_ = false;             // the pilot has flown (the return retraces breadcrumbs)
+  Breadcrumbs breadcrumbs_;
   msgs::TimeNs hold_since_ = 0;
   bool jammed_ = false;
   // The way home, nearest first: the outbound waypoints passed, reversed (retrace).

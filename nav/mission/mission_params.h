@@ -26,8 +26,9 @@ struct Waypoint {
 enum class EndAction { kLand, kReturnAndLand };  // after the last waypoint
 enum class JamAction { kContinue, kHold, kReturnHome };
 // How kReturnHome flies back: retrace the outbound waypoints already passed (over the
-// mapped corridor, where the camera can localise), or straight home (on odometry where
-// the map has no coverage).
+// mapped corridor, where the camera can localise; for a flight the pilot flew, the path
+// flown as the nav estimated it), or straight home (on odometry where the map has no
+// coverage).
 enum class ReturnRoute { kRetrace, kDirect };
 
 inline const EnumNames<EndAction> kEndActionNames = {{"land", EndAction::kLand},
@@ -63,10 +64,18 @@ struct MissionParams {
   EndAction end_action = EndAction::kLand;
   JamAction on_jam = JamAction::kHold;
   ReturnRoute return_route = ReturnRoute::kRetrace;
+  // Retracing a flight the pilot flew: a breadcrumb every retrace_spacing_m of the
+  // estimated path (a corner is within half of it of one), thinned when the return
+  // starts until no breadcrumb is further than retrace_tolerance_m from the polyline flown
+  // back (a loop of 100 m radius keeps a vertex every 50 m or so), m.
+  double retrace_spacing_m = 1.0;
+  double retrace_tolerance_m = 3.0;
   // Over home, hold this long before the descent (the map fixes settle on the take-off
   // point), s.
   double home_hold_s = 5.0;
-  double jam_confirm_s = 2.0;    // GPS fix and RC link both lost this long => jammed, s
+  // GPS fix and RC link both lost this long => jammed; the RC link alone lost this long
+  // while the pilot flies => the return (PX4's NAV_RCL_ACT = return), s.
+  double jam_confirm_s = 2.0;
   double jam_hold_s = 60.0;      // with kHold: hold this long, then land where it is, s
   LandDetectorParams land;       // the touchdown test (its keys sit beside these)
   double max_mission_s = 600.0;  // the nav aborts (lands in place) past this, s
@@ -89,6 +98,8 @@ struct MissionParams {
     a->Enum("end_action", end_action, kEndActionNames);
     a->Enum("on_jam", on_jam, kJamActionNames);
     a->Enum("return_route", return_route, kReturnRouteNames);
+    a->Visit("retrace_spacing_m", retrace_spacing_m, "m", Range::Positive());
+    a->Visit("retrace_tolerance_m", retrace_tolerance_m, "m", Range::Positive());
     a->Visit("home_hold_s", home_hold_s, "s", Range::NonNegative());
     a->Visit("jam_confirm_s", jam_confirm_s, "s", Range::NonNegative());
     a->Visit("jam_hold_s", jam_hold_s, "s", Range::NonNegative());

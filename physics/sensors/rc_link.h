@@ -1,7 +1,9 @@
 #pragma once
-// The radio-control link: the rig's pilot only ever says "carry on" or "come home". The
+// The radio-control link: it carries what the pilot's transmitter sends (the sticks, the
+// mode switch, the return-home switch; with no pilot, `auto` with the sticks centred). The
 // link is up unless the jammer covers the vehicle; while it is down the receiver holds the
-// last switch position it received (a "hold" failsafe), and link_ok tells the autopilot.
+// last switch positions it received (a "hold" failsafe) with the sticks centred, and
+// link_ok tells the autopilot.
 #include "physics/truth.h"
 #include "rig/base/msgs/sensors.h"
 #include "rig/base/params.h"
@@ -24,14 +26,14 @@ class RcLink {
   // Throws std::invalid_argument for a field out of range. No noise, so no Rng.
   explicit RcLink(const RcLinkParams& params);
 
-  // One frame; call once per 1/rate_hz. link_ok = !jammed.
-  msgs::RcFrame Sample(const Truth& truth, bool jammed, bool return_home_switch);
+  // One frame of what `transmitter` sends; call once per 1/rate_hz. link_ok = !jammed.
+  msgs::RcFrame Sample(const Truth& truth, bool jammed, const msgs::RcFrame& transmitter);
 
   const RcLinkParams& params() const { return params_; }
 
  private:
   RcLinkParams params_;
-  bool held_switch_ = false;  // last position received over a working link
+  msgs::RcFrame held_;  // the switches last received over a working link
 };
 
 }  // namespace boomerang::physics

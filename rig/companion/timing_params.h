@@ -25,7 +25,11 @@ struct TimingParams {
   double compute_scale = 1.0;      // every stage's cost times this (sweeps: 1, 2, 4, 8)
   double status_rate_hz = 10.0;    // /drone/status/drone and /drone/status/ros
   double rotation_rate_hz = 10.0;  // /drone/rotation, the FC's attitude for the companion's log
-  ComputeProfile compute;          // the profile file's figures; the scenario's keys go on top
+  // /drone/rc forwarded to the companion once a pilot flies (its position mode and its
+  // mission need the sticks and the switches): every other 50 Hz RC frame keeps the
+  // FC -> companion direction under half the 115200-baud UART (47 % with it).
+  double rc_forward_rate_hz = 25.0;
+  ComputeProfile compute;  // the profile file's figures; the scenario's keys go on top
 
   bool two_computers() const { return profile != TimingProfile::kIdeal; }
 
@@ -36,6 +40,7 @@ struct TimingParams {
     a->Visit("compute_scale", compute_scale, "", Range::Between(0, 1000));
     a->Visit("status_rate_hz", status_rate_hz, "Hz", Range::Positive());
     a->Visit("rotation_rate_hz", rotation_rate_hz, "Hz", Range::Positive());
+    a->Visit("rc_forward_rate_hz", rc_forward_rate_hz, "Hz", Range::Positive());
     a->Section("compute", compute);
   }
 };

@@ -138,6 +138,16 @@ void BindTimingSection(ConfigNode& root, Scenario& s) {
   Bind(node, s.timing);
 }
 
+// The pilot's timeline is read now, so a bad one stops the run before it starts (its
+// errors name the CSV's line and column).
+void BindPilotSection(ConfigNode& root, ParamBinder& top, Scenario& s) {
+  if (!root.Has("pilot")) return;
+  top.Section("pilot", s.pilot);
+  if (!s.pilot.enabled()) return;  // timeline: "" is no pilot
+  s.pilot.timeline = Relative(s, s.pilot.timeline);
+  s.stick_timeline = std::make_shared<const StickTimeline>(StickTimeline::Load(s.pilot.timeline));
+}
+
 void BindControl(ConfigNode& root, Scenario& s) {
   ConfigNode control = root.Child("control");
   std::string profile = s.gain_profile;
@@ -149,6 +159,8 @@ void BindControl(ConfigNode& root, Scenario& s) {
   Bind(stab, s.nav.gains.stabiliser);
   ConfigNode ap = control.Child("autopilot");
   Bind(ap, s.nav.gains.autopilot);
+  ConfigNode manual = control.Child("manual");
+  Bind(manual, s.nav.manual);
   control.Finish();
 }
 
@@ -186,6 +198,7 @@ void DeriveNavParams(Scenario& s) {
   fc.ahrs.mag_declination_rad = e.mag_declination_rad;
   fc.height.gravity_mps2 = s.environment.gravity_mps2;
   fc.height.initial_height_m = s.nav.estimator.initial_height_m;
+  fc.manual = s.nav.manual;  // one radio, one configuration of its sticks
 
   // The camera the nav believes it has: the scenario's model, as a calibration would give
   // it (render::CameraModel derives the intrinsics from the optics the same way).
@@ -258,6 +271,7 @@ void CheckRates(const ConfigNode& root, const Scenario& s) {
       {"camera.rate_hz", s.camera.params.rate_hz},
       {"timing.status_rate_hz", s.timing.status_rate_hz},
       {"timing.rotation_rate_hz", s.timing.rotation_rate_hz},
+      {"timing.rc_forward_rate_hz", s.timing.rc_forward_rate_hz},
   };
   for (const auto& [key, rate] : rates) {
     try {
@@ -301,7 +315,8 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
                                           "link",
                                           "flight_controller",
                                           "success_radius_m",
-                                          "faults"};
+                                          "faults",
+                                          "pilot"};
   for (auto it = root.yaml().begin(); it != root.yaml().end(); ++it) {
     const std::string key = it->first.Scalar();
     if (std::find(std::begin(kSections), std::end(kSections), key) == std::end(kSections)) {
@@ -336,6 +351,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   BindTimingSection(root, s);
   top.Section("link", s.link);
   top.Section("flight_controller", s.flight_controller);
+  BindPilotSection(root, top, s);
   root.Skip("trials");  // Monte Carlo variations: read by tools/trials, not part of one flight
   root.Finish();
   CheckFaults(root, s);

@@ -68,6 +68,9 @@ std::vector<ParamTable> ScenarioKeyTables(Scenario& s, KeyTableMode mode) {
   tables.push_back(control);
   add("control.stabiliser", s.nav.gains.stabiliser);
   add("control.autopilot", s.nav.gains.autopilot);
+  add("control.manual", s.nav.manual)
+      ->rules.push_back(
+          {"sticks", "the pilot's modes (pilot.md), flown by the flight controller and the companion alike"});
   add("estimator", s.nav.estimator);
   add("mission", s.nav.mission);
   add("nav", s.nav);
@@ -95,6 +98,8 @@ std::vector<ParamTable> ScenarioKeyTables(Scenario& s, KeyTableMode mode) {
            "as built in; the keys here on top (timing.md)"});
   add("link", s.link);
   add("flight_controller", s.flight_controller);
+  add("pilot", s.pilot)
+      ->rules.push_back({"timeline", "a CSV path, relative to the scenario (pilot.md); read when the scenario loads"});
   return tables;
 }
 

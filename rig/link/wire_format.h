@@ -45,12 +45,17 @@ inline constexpr int kRotationBytes = kRosTimeBytes + kVector3Bytes;  // 32
 inline constexpr int kPositionBytes =
     kRosTimeBytes + 1 + 3 * kFloat64Bytes + 3 * kFloat32Bytes + 2 * kFloat32Bytes + 1;  // 54
 
+// /drone/rc, FC -> companion, forwarded once a pilot flies (RcFrame): stamp (8) + the
+// four sticks int16 in -1000..1000 (8, MAVLink MANUAL_CONTROL's scale) + mode and flags
+// uint8 (1: mode in bits 0-1, link_ok, return_home_switch).
+inline constexpr int kRcBytes = kRosTimeBytes + 4 * 2 + 1;  // 17
+
 // /drone/imu, would be FC -> companion (ImuSample): stamp (8) + specific force and rate
 // float32 x6 (24) + accel_clipped uint8 (1). It does not cross: at 1 kHz its 41-byte
 // frames need 41 kB/s, over three times a 115200-baud UART; it is here for the budget.
 inline constexpr int kImuBytes = kRosTimeBytes + 6 * kFloat32Bytes + 1;  // 33
 
 static_assert(kControlBytes == 37 && kBarometerBytes == 12 && kMagnetometerBytes == 20 && kRotationBytes == 32 &&
-              kPositionBytes == 54 && kImuBytes == 33);
+              kPositionBytes == 54 && kImuBytes == 33 && kRcBytes == 17);
 
 }  // namespace boomerang::link::wire

@@ -16,10 +16,9 @@
 
 #include "rig/base/msgs/sensors.h"
 #include "rig/base/msgs/time.h"
+#include "rig/pilot/pilot_params.h"
 
 namespace boomerang::rig {
-
-enum class StickInterpolation { kLinear, kStep };
 
 struct StickRow {
   msgs::TimeNs t = 0;

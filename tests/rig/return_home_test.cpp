@@ -120,6 +120,25 @@ RETURN_HOME_AUTZEN_JETSON(3)
 RETURN_HOME_AUTZEN_JETSON(4)
 RETURN_HOME_AUTZEN_JETSON(5)
 
+// The paper's Fig. 1 flown by a pilot's sticks (docs/pilot.md): take-off in altitude
+// mode, a curved outbound path with a loop and a 20 m climb in position mode, jammed 560 m
+// out; the mission retraces the path flown, loop included, and lands home.
+#define MANUAL_FIG1_AUTZEN(seed)                                                                              \
+  TEST_CASE("manual_fig1_autzen seed " #seed " returns over its flown loop and lands home",                   \
+            "[mission][autzen][pilot]") {                                                                     \
+    if (!HaveAutzen()) BOOMERANG_SKIP("the Autzen data pack is not on the data search path");                 \
+    const rig::TrialResult r = Fly("manual_fig1_autzen", seed);                                               \
+    CheckReturnHome(r);                                                                                       \
+    bool over_the_path_flown = false;                                                                         \
+    for (const auto& e : r.events) {                                                                          \
+      over_the_path_flown = over_the_path_flown || e.reason.find("over the path flown") != std::string::npos; \
+    }                                                                                                         \
+    CHECK(over_the_path_flown);                                                                               \
+    if (seed == 1) CheckCameraGolden(r);                                                                      \
+  }
+MANUAL_FIG1_AUTZEN(1)
+MANUAL_FIG1_AUTZEN(2)
+
 namespace {
 // The mission's notes of the headway guard (docs/failsafes.md): "wind: ... tilt allowance".
 int TiltRaises(const rig::TrialResult& r) {

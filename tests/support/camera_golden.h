@@ -17,8 +17,9 @@ inline nlohmann::json LoadCameraGoldens() {
 }
 
 // The scenarios every pinned backend pins (the Autzen ones need the data pack).
-inline const char* const kCameraGoldenScenarios[] = {"return_home_generated", "no_gps_from_start", "return_home_autzen",
-                                                     "return_home_spoofed", "return_home_autzen_jetson"};
+inline const char* const kCameraGoldenScenarios[] = {"return_home_generated",     "no_gps_from_start",
+                                                     "return_home_autzen",        "return_home_spoofed",
+                                                     "return_home_autzen_jetson", "manual_fig1_autzen"};
 inline bool NeedsAutzen(const std::string& scenario) {
   return scenario.find("autzen") != std::string::npos || scenario == "return_home_spoofed";
 }

@@ -48,6 +48,19 @@ expect_bad "a compute profile out of range" "profile.yaml:2: key 'detect_per_mpi
 expect_bad "a baud the AVR cannot make" "key 'link.baud': the AVR's USART cannot make this rate within 2.5 %" \
   fly "$H" --out "$W/o" --set link.baud=921600
 
+# A pilot's stick timeline (docs/pilot.md): every error names the CSV's file, line and column.
+M=$SRC/data/scenarios/manual_hover.yaml
+pilot_bad() {  # name, expected fragment, CSV text
+  printf '%b' "$3" >"$W/sticks.csv"
+  expect_bad "timeline: $1" "$2" fly "$M" --out "$W/o" --set "pilot.timeline=$W/sticks.csv"
+}
+HDR='t_ns,roll,pitch,yaw,throttle,mode,return\n'
+pilot_bad "a missing column" "sticks.csv:1: column 'return': missing" 't_ns,roll,pitch,yaw,throttle,mode\n0,0,0,0,0,altitude\n'
+pilot_bad "a time that goes back" "sticks.csv:3: column 't_ns': 5 is not after the previous row's 10" \
+  "${HDR}10,0,0,0,0,altitude,0\n5,0,0,0,0,altitude,0\n"
+pilot_bad "a stick out of range" "sticks.csv:2: column 'pitch': '1.5' is out of range" "${HDR}0,0,1.5,0,0,altitude,0\n"
+pilot_bad "an unknown mode" "sticks.csv:2: column 'mode': unknown mode 'acro'" "${HDR}0,0,0,0,0,acro,0\n"
+
 if "$B" fly "$H" --out "$W/a" --seed 3 --set duration_s=12 --quiet && "$B" fly "$H" --out "$W/b" --seed 3 --set duration_s=12 --quiet; then
   for f in summary.json trajectory.csv trajectory.png events.jsonl; do
     [[ -s $W/a/$f ]] && echo "ok    writes $f" || { echo "FAIL  no $f"; fails=$((fails+1)); }

@@ -132,6 +132,12 @@ const char* ToString(NavState s) {
       return "landed";
     case NavState::kAborted:
       return "aborted";
+    case NavState::kStabilized:
+      return "stabilized";
+    case NavState::kAltitude:
+      return "altitude";
+    case NavState::kPosition:
+      return "position";
   }
   return "unknown";
 }

@@ -19,7 +19,17 @@ enum class NavState : std::uint8_t {
   kDescend = 5,
   kLanded = 6,
   kAborted = 7,
+  // Flown by the pilot's sticks in the RC mode of the same name (PX4's Stabilized,
+  // Altitude and Position modes), before the mission takes over.
+  kStabilized = 8,
+  kAltitude = 9,
+  kPosition = 10,
 };
+
+// The pilot flies (the three manual modes).
+constexpr bool IsManual(NavState s) {
+  return s == NavState::kStabilized || s == NavState::kAltitude || s == NavState::kPosition;
+}
 
 // Why the mission is landing where it is (kNone: it has not decided to land). kHome is
 // the planned end; the others land short of home on purpose (summary.json's `ending`).
@@ -71,7 +81,7 @@ struct NavStatus {
 // The mission modes in which the motors may spin.
 constexpr bool MotorsEnabledIn(NavState s) {
   return s == NavState::kTakeoff || s == NavState::kOutbound || s == NavState::kHold || s == NavState::kReturn ||
-         s == NavState::kDescend;
+         s == NavState::kDescend || IsManual(s);
 }
 
 }  // namespace boomerang::msgs

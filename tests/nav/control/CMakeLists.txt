@@ -8,5 +8,7 @@ boomerang_test(nav_control_tests
     ptp_autopilot_test.cpp
     gain_profile_test.cpp
     stick_shaping_test.cpp
+    manual_control_test.cpp
+    position_control_test.cpp
   LINKS boomerang_nav_control
   LABELS nav)

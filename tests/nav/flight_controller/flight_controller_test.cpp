@@ -254,6 +254,59 @@ TEST_CASE("FlightController: disarming stops the motors and resets", "[fc][fligh
   CHECK(b.fc.Status(b.now()).thrust_ratio == 0.0);
 }
 
+TEST_CASE("FlightController: the pilot's altitude mode is flown here, position mode and a lost RC are the companion's",
+          "[fc][flight_controller][manual]") {
+  Bench b(0.0);
+  b.Run(1.0, nullptr);
+  b.Arm(msgs::NavState::kAltitude);  // the companion's mission: the pilot flies
+  msgs::RcFrame rc;
+  rc.link_ok = true;
+  rc.mode = msgs::ManualMode::kAltitude;
+  rc.throttle = 1.0;  // 3 m/s up
+  b.fc.OnRc(rc);
+  msgs::AttitudeHeightCommand companion;  // what the companion sends meanwhile: stay on the ground
+  companion.height_m = 0.0;
+  b.Run(4.0, &companion);
+  CHECK(b.fc.pilot_flies());
+  CHECK(std::isnan(b.fc.flown_command().collective_ratio));
+  CHECK(b.model.v_.z() == Approx(3.0).margin(0.2));  // the sticks', not the companion's
+  rc.throttle = 0.0;                                 // centred: the height holds
+  b.fc.OnRc(rc);
+  b.Run(3.0, &companion);
+  const double held = b.model.p_W_.z();
+  CHECK(held > 8.0);
+  b.Run(2.0, &companion);
+  CHECK(b.model.p_W_.z() == Approx(held).margin(0.3));
+  CHECK_FALSE(b.fc.Status(b.now()).command_failsafe);
+
+  // Position mode needs the companion's estimate: its command flies.
+  rc.mode = msgs::ManualMode::kPosition;
+  b.fc.OnRc(rc);
+  companion.height_m = held + 1.0;
+  b.Run(0.1, &companion);
+  CHECK_FALSE(b.fc.pilot_flies());
+  CHECK(b.fc.flown_command().height_m == companion.height_m);
+  // Stabilized: the collective straight from the throttle.
+  rc.mode = msgs::ManualMode::kStabilized;
+  b.fc.OnRc(rc);
+  b.Run(0.1, &companion);
+  CHECK(b.fc.pilot_flies());
+  CHECK(b.fc.flown_command().collective_ratio == Approx(1.0));
+  // The RC link lost: the companion's command until its mission decides.
+  rc.link_ok = false;
+  b.fc.OnRc(rc);
+  b.Run(0.1, &companion);
+  CHECK_FALSE(b.fc.pilot_flies());
+  CHECK(b.fc.flown_command().height_m == companion.height_m);
+  // And once the mission has taken over (a return), the sticks are not flown here.
+  rc.link_ok = true;
+  rc.mode = msgs::ManualMode::kAltitude;
+  b.fc.OnRc(rc);
+  b.Arm(msgs::NavState::kReturn);
+  b.Run(0.1, &companion);
+  CHECK_FALSE(b.fc.pilot_flies());
+}
+
 TEST_CASE("The flight controller checks its params", "[fc][flight_controller]") {
   FlightControllerParams p = Params();
   p.failsafe.command_timeout_s = -1.0;

@@ -27,11 +27,39 @@ TEST_CASE("RC link is up unless jammed and holds the last switch while down", "[
   int k = 0;
   for (const Step& s : steps) {
     truth.t = SampleTimeNs(k++, p.rate_hz);
-    const auto frame = rc.Sample(truth, s.jammed, s.switch_in);
+    boomerang::msgs::RcFrame sent;
+    sent.return_home_switch = s.switch_in;
+    const auto frame = rc.Sample(truth, s.jammed, sent);
     CHECK(frame.t_sample == truth.t);
     CHECK(frame.link_ok == s.link_ok);
     CHECK(frame.return_home_switch == s.switch_out);
   }
+}
+
+TEST_CASE("RC link carries the sticks and the mode, centring the sticks and holding the mode while jammed",
+          "[rc_link]") {
+  RcLink rc(RcLinkParams{});
+  Truth truth;
+  boomerang::msgs::RcFrame sent;
+  sent.roll = 0.5;
+  sent.pitch = -0.25;
+  sent.yaw = 0.75;
+  sent.throttle = -1.0;
+  sent.mode = boomerang::msgs::ManualMode::kPosition;
+  const auto up = rc.Sample(truth, false, sent);
+  CHECK(up.roll == 0.5);
+  CHECK(up.pitch == -0.25);
+  CHECK(up.yaw == 0.75);
+  CHECK(up.throttle == -1.0);
+  CHECK(up.mode == boomerang::msgs::ManualMode::kPosition);
+  sent.mode = boomerang::msgs::ManualMode::kStabilized;  // flipped while the link is down: not heard
+  const auto down = rc.Sample(truth, true, sent);
+  CHECK_FALSE(down.link_ok);
+  CHECK(down.roll == 0.0);
+  CHECK(down.pitch == 0.0);
+  CHECK(down.yaw == 0.0);
+  CHECK(down.throttle == 0.0);
+  CHECK(down.mode == boomerang::msgs::ManualMode::kPosition);
 }
 
 TEST_CASE("RC link rejects a non-positive rate", "[rc_link]") {

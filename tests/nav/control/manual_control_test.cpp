@@ -1,4 +1,4 @@
-#include "nav/flight_controller/manual_control.h"
+#include "nav/control/manual_control.h"
 
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -54,7 +54,7 @@ TEST_CASE("Manual: the yaw stick turns at the rate limit, clockwise", "[fc][manu
 }
 
 TEST_CASE("Manual altitude: the throttle is a climb rate, the centre holds the height", "[fc][manual]") {
-  nav::ManualControlParams p;  // 3 m/s up, 1.5 m/s down, 0.1 band, 2 m lead
+  nav::ManualControlParams p;  // 3 m/s up, 1.5 m/s down, 0.1 band, 3 m lead
   nav::ManualControl m(p);
   msgs::NavEstimate est = At(20.0, 0.0);
   m.Reset(est);
@@ -73,9 +73,9 @@ TEST_CASE("Manual altitude: the throttle is a climb rate, the centre holds the h
   for (int i = 0; i < 100; ++i) sp = m.Update(Sticks(ManualMode::kAltitude, 0, 0, 0, 0.08), est, 0, kDt).height_m;
   CHECK(sp == Approx(21.5));  // inside the band: holds
   CHECK(std::isnan(m.Update(Sticks(ManualMode::kAltitude, 0, 0, 0, 0), est, 0, kDt).collective_ratio));
-  // A vehicle that does not climb: the set point waits 2 m ahead.
+  // A vehicle that does not climb: the set point waits 3 m ahead.
   for (int i = 0; i < 1000; ++i) sp = m.Update(Sticks(ManualMode::kAltitude, 0, 0, 0, 1.0), est, 0, kDt).height_m;
-  CHECK(sp == Approx(23.5));
+  CHECK(sp == Approx(24.5));
 }
 
 TEST_CASE("Manual stabilized: the throttle is the collective, hover at the centre", "[fc][manual]") {

@@ -1,21 +1,23 @@
 #pragma once
-// The flight controller's manual modes: the pilot's sticks (rig/base/msgs/sensors.h
-// RcFrame) to the command its stabiliser flies, on the FC's own estimate.
+// The attitude-level manual modes: the pilot's sticks (rig/base/msgs/sensors.h RcFrame)
+// to the command a stabiliser flies, on the estimate of the computer that flies them
+// (the flight controller's own AHRS and height filter with two computers; the nav's in
+// one stack).
 //
 //   stabilized: roll and pitch sticks to tilt angles (max_tilt_deg at full deflection),
 //               yaw stick to a yaw rate, throttle to the collective thrust directly
 //               (min_thrust_ratio .. 1 at the centre .. max_thrust_ratio);
 //   altitude:   the same attitude; throttle to a climb rate (max_climb_mps up,
 //               max_descent_mps down, zero in the centre's band: the height holds);
-//   position:   not the FC's: it needs a position, so the companion flies it (the FC
-//               flies the companion's command, as in auto).
+//   position:   not here: it needs a position, so the companion flies it
+//               (nav/control/position_control.h); the FC flies the companion's command.
 //
 // Signs: roll right and pitch forward (nose down) accelerate the vehicle right and
 // forward, as the autopilot's commands do (nav/control/ptp_autopilot.cpp); the yaw stick
 // turns clockwise seen from above (yaw, counter-clockwise in ENU, decreases).
 // Entering a mode starts the yaw and height set points where the vehicle is (Reset),
 // so a switch in flight is no jump.
-#include "nav/flight_controller/manual_control_params.h"
+#include "nav/control/manual_control_params.h"
 #include "rig/base/msgs/control.h"
 #include "rig/base/msgs/estimate.h"
 #include "rig/base/msgs/sensors.h"

@@ -1,4 +1,4 @@
-#include "nav/flight_controller/manual_control.h"
+#include "nav/control/manual_control.h"
 
 #include <algorithm>
 
@@ -7,7 +7,7 @@
 namespace boomerang::nav {
 
 ManualControl::ManualControl(const ManualControlParams& params)
-    : params_((ValidateParams("flight_controller.manual", params), params)) {
+    : params_((ValidateParams("control.manual", params), params)) {
   throttle_.deadband = params_.throttle_deadband;
   throttle_.expo = 0.0;  // a climb rate proportional to the stick
 }

@@ -1,5 +1,5 @@
 #pragma once
-// The flight controller's manual modes (nav/flight_controller/manual_control.h). The
+// The flight controller's manual modes (nav/control/manual_control.h). The
 // PX4 parameters each mirrors are named; the defaults are milder than PX4's, for a
 // Phantom-class camera drone.
 #include "nav/control/stick_shaping.h"
@@ -15,12 +15,19 @@ struct ManualControlParams {
   double max_climb_mps = 3.0;                     // full throttle up, altitude mode (MPC_Z_VEL_MAX_UP)
   double max_descent_mps = 1.5;                   // full throttle down (MPC_Z_VEL_MAX_DN)
   // Altitude mode: the height set point never leads the estimate by more than this (it
-  // waits for a vehicle that cannot climb as fast as asked), m.
-  double max_height_lead_m = 2.0;
+  // waits for a vehicle that cannot climb as fast as asked), m. The tuned height loop
+  // asks 1.2 m/s per metre of error: 3 m lets it climb at the 3 m/s asked (2 m held it
+  // to 2.4 m/s).
+  double max_height_lead_m = 3.0;
   // Stabilized mode: the collective thrust over the hover thrust at the throttle's
   // bottom, centre and top (linear between; MPC_MANTHR_MIN, MPC_THR_HOVER).
   double min_thrust_ratio = 0.2;
   double max_thrust_ratio = 1.8;
+  // Position mode: full roll or pitch stick asks for this horizontal speed in the heading
+  // frame (MPC_VEL_MANUAL), m/s; released, the vehicle brakes and, once slower than
+  // hold_speed_mps, holds the position it has then (MPC_HOLD_MAX_XY), m/s.
+  double max_speed_mps = 5.0;
+  double hold_speed_mps = 0.5;
 
   template <class Archive>
   void Serialize(Archive* a) {
@@ -33,6 +40,8 @@ struct ManualControlParams {
     a->Visit("max_height_lead_m", max_height_lead_m, "m", Range::Positive());
     a->Visit("min_thrust_ratio", min_thrust_ratio, "", Range::Between(0, 1));
     a->Visit("max_thrust_ratio", max_thrust_ratio, "", Range::Between(1, 10));
+    a->Visit("max_speed_mps", max_speed_mps, "m/s", Range::Positive());
+    a->Visit("hold_speed_mps", hold_speed_mps, "m/s", Range::Positive());
   }
 };
 
