@@ -22,10 +22,11 @@ else()
   set(BOOMERANG_RENDER_LIB "")
 endif()
 
-# Scripted pilots' stick timelines (CSV): read when a scenario is loaded.
+# The pilots: stick timelines (CSV, read when a scenario is loaded) and the synthetic
+# pilot's planner (a timeline of its own, made when a trial starts).
 boomerang_library(boomerang_pilot
-  SOURCES pilot/stick_timeline.cpp
-  LINKS boomerang_base)
+  SOURCES pilot/stick_timeline.cpp pilot/pilot_model.cpp
+  LINKS boomerang_base boomerang_nav_control Eigen3::Eigen)
 
 # Scenario files -> Params (the only place YAML meets the modules' Params). It uses the
 # renderer's camera model to give the nav its camera intrinsics.

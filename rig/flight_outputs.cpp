@@ -1,5 +1,7 @@
 #include "rig/flight_outputs.h"
 
+#include "rig/pilot/stick_timeline.h"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -113,6 +115,13 @@ void WriteFlightOutputs(const std::string& dir, const Scenario& scenario, const 
   WriteTrajectoryCsv(dir + "/trajectory.csv", r.trajectory);
   if (!r.vision_log.empty()) WriteVisionCsv(dir + "/vision.csv", r.vision_log);
   if (r.camera_frames > 0 || !r.timing.empty()) WriteTimingCsv(dir + "/timing.csv", r.timing);
+  if (!r.pilot_rows.empty()) {
+    // The synthetic pilot's sticks as a timeline: `pilot: {timeline: pilot.csv}` flies
+    // them again, bit for bit.
+    std::ofstream f(dir + "/pilot.csv");
+    f << StickTimeline::Format(r.pilot_rows);
+    if (!f) throw std::runtime_error(dir + "/pilot.csv: write failed");
+  }
   PlotAnnotations notes;
   notes.title = "(" + r.scenario + ", seed " + std::to_string(r.seed) + ", " + r.outcome + ")";
   notes.home_W = r.home_W;

@@ -1,6 +1,6 @@
 #pragma once
 // Writes a trial's files into an output folder: summary.json, trajectory.csv,
-// trajectory.png, events.jsonl.
+// trajectory.png, events.jsonl (and vision.csv, timing.csv, pilot.csv where there are any).
 #include <nlohmann/json.hpp>
 #include <string>
 

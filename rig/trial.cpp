@@ -18,6 +18,7 @@
 #include "rig/clock.h"
 #include "rig/faults/fault_injector.h"
 #include "rig/flight_metrics.h"
+#include "rig/pilot/pilot_model.h"
 #include "rig/pilot/scripted_pilot.h"
 #include "rig/rate.h"
 #include "rig/state_hash.h"
@@ -44,6 +45,21 @@ FaultRates RatesOf(const Scenario& s) {
   return r;
 }
 
+// The synthetic pilot's flight for this trial (its own stream), or none.
+PilotPlan PlanFor(const Scenario& s, std::uint64_t seed) {
+  if (!s.pilot.model.enabled) return {};
+  return PlanPilotFlight(s.pilot.model, s.nav.manual, s.home.position_m, s.home.yaw_deg * kDegToRad,
+                         Rng::Stream(seed, "pilot"));
+}
+
+// The scenario's jammer; with a synthetic pilot's jammer_at_end, switched on no earlier
+// than the end of its planned path.
+physics::JammerParams JammerFor(const Scenario& s, const PilotPlan& plan) {
+  physics::JammerParams j = s.jammer;
+  if (s.pilot.model.enabled && s.pilot.model.jammer_at_end) j.start_time_s = std::max(j.start_time_s, plan.path_end_s);
+  return j;
+}
+
 // The landing reasons that are a failsafe's (a sign the nav noticed a fault), not the
 // mission's own plan.
 bool IsFailsafe(const std::string& reason) {
@@ -63,8 +79,9 @@ struct Trial::Impl {
         mag(s.sensors.magnetometer, Rng::Stream(seed, "magnetometer")),
         baro(s.sensors.barometer, Rng::Stream(seed, "barometer")),
         gps(s.sensors.gps, Rng::Stream(seed, "gps")),
+        pilot_plan(PlanFor(s, trial_seed)),
         rc(s.sensors.rc),
-        jammer(s.jammer),
+        jammer(JammerFor(s, pilot_plan)),
         spoofer(s.spoofer),
         stack(s.nav),
         faults(s.faults, trial_seed, RatesOf(s)),
@@ -103,6 +120,11 @@ struct Trial::Impl {
           topics::kCamera, LatencyTicks(msgs::FromSeconds(s.timing.compute.camera_latency_s), clock.tick_ns()), 64);
     }
     if (s.stick_timeline) pilot = std::make_unique<ScriptedPilot>(s.stick_timeline, s.pilot.interpolation);
+    if (s.pilot.model.enabled) {
+      pilot = std::make_unique<ScriptedPilot>(
+          std::make_shared<const StickTimeline>(StickTimeline::FromRows(pilot_plan.rows)), StickInterpolation::kLinear);
+      result.pilot_rows = pilot_plan.rows;
+    }
     if (camera) timing.Reserve(static_cast<std::size_t>(s.duration_s * (two ? 300.0 : s.camera.params.rate_hz)) + 1);
   }
 
@@ -531,6 +553,7 @@ struct Trial::Impl {
   physics::Magnetometer mag;
   physics::Barometer baro;
   physics::Gps gps;
+  PilotPlan pilot_plan;  // the synthetic pilot's (empty without one)
   physics::RcLink rc;
   physics::Jammer jammer;
   physics::GpsSpoofer spoofer;

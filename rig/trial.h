@@ -12,6 +12,7 @@
 #include "rig/base/msgs/nav_report.h"
 #include "rig/ending.h"
 #include "rig/faults/fault_injector.h"
+#include "rig/pilot/stick_timeline.h"
 #include "rig/scenario.h"
 #include "rig/timing_log.h"
 #include "rig/trajectory_recorder.h"
@@ -41,6 +42,7 @@ struct TrialResult {
   std::vector<Eigen::Vector2d> map_points_W;  // the nav's ground map at the end, world frame
   std::vector<VisionLogRow> vision_log;       // one row per frame the nav received
   std::vector<TimingRow> timing;              // timing.csv: frames and link messages (camera on)
+  std::vector<StickRow> pilot_rows;           // the synthetic pilot's sticks (pilot.csv), empty otherwise
 };
 
 struct TrialOptions {

@@ -22,5 +22,8 @@ struct StickShapingParams {
 
 // The shaped command in -1..1 (the input is clamped to -1..1 first).
 double ShapeStick(double v, const StickShapingParams& p);
+// The deflection that gives `command` (clamped to -1..1): ShapeStick(UnshapeStick(c)) = c
+// to 1e-12; 0 for 0 (a scripted or synthetic pilot's stick for a wanted rate or speed).
+double UnshapeStick(double command, const StickShapingParams& p);
 
 }  // namespace boomerang::nav

@@ -12,6 +12,7 @@
 #include "nav/vision/camera_intrinsics_cv.h"
 #include "rig/config/param_binder.h"
 #include "rig/config/render_config.h"
+#include "rig/pilot/pilot_model.h"
 #include "rig/rate.h"
 
 namespace boomerang::rig {
@@ -143,7 +144,20 @@ void BindTimingSection(ConfigNode& root, Scenario& s) {
 void BindPilotSection(ConfigNode& root, ParamBinder& top, Scenario& s) {
   if (!root.Has("pilot")) return;
   top.Section("pilot", s.pilot);
-  if (!s.pilot.enabled()) return;  // timeline: "" is no pilot
+  if (!s.pilot.timeline.empty() && s.pilot.model.enabled) {
+    throw ConfigError(root.file(), LineOfKey(root.yaml(), "pilot.model"), "pilot.model.enabled",
+                      "a pilot is a timeline or a model, not both");
+  }
+  if (s.pilot.model.enabled) {
+    // The plan is made per trial (its seed); one now checks the area holds it.
+    try {
+      PlanPilotFlight(s.pilot.model, s.nav.manual, s.home.position_m, s.home.yaw_deg * kRadPerDeg,
+                      Rng::Stream(s.seed, "pilot"));
+    } catch (const BadInput& e) {
+      throw ConfigError(root.file(), LineOfKey(root.yaml(), "pilot.model"), "pilot.model", e.what());
+    }
+  }
+  if (s.pilot.timeline.empty()) return;  // timeline: "" is no scripted pilot
   s.pilot.timeline = Relative(s, s.pilot.timeline);
   s.stick_timeline = std::make_shared<const StickTimeline>(StickTimeline::Load(s.pilot.timeline));
 }

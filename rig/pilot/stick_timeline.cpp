@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 #include "rig/base/bad_input.h"
 
@@ -138,6 +139,19 @@ StickTimeline StickTimeline::Parse(const std::string& text, const std::string& n
   if (!header)
     throw Error(name, number, "t_ns", "no header: the file must start t_ns,roll,pitch,yaw,throttle,mode,return");
   if (rows.empty()) throw Error(name, number, "t_ns", "no rows after the header");
+  return StickTimeline(std::move(rows));
+}
+
+StickTimeline StickTimeline::FromRows(std::vector<StickRow> rows) {
+  if (rows.empty()) throw std::invalid_argument("StickTimeline: no rows");
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const StickRow& r = rows[i];
+    if (i > 0 && r.t <= rows[i - 1].t) throw std::invalid_argument("StickTimeline: times must increase");
+    for (double v : {r.roll, r.pitch, r.yaw, r.throttle}) {
+      if (!(v >= -1.0 && v <= 1.0)) throw std::invalid_argument("StickTimeline: a stick out of -1..1");
+    }
+    if (r.mode == msgs::ManualMode::kAuto) throw std::invalid_argument("StickTimeline: a row's mode must be manual");
+  }
   return StickTimeline(std::move(rows));
 }
 

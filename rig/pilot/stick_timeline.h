@@ -35,6 +35,9 @@ class StickTimeline {
   static StickTimeline Load(const std::string& path);
   // The same from text; `name` stands for the file in errors.
   static StickTimeline Parse(const std::string& text, const std::string& name);
+  // Rows made in code (a synthetic pilot's), under a file's rules: at least one, times
+  // increasing, sticks in -1..1, a manual mode. Throws std::invalid_argument otherwise.
+  static StickTimeline FromRows(std::vector<StickRow> rows);
 
   // The sticks, the mode and the switch at t (link_ok and t_sample left to the caller).
   msgs::RcFrame At(msgs::TimeNs t, StickInterpolation interpolation) const;

@@ -175,6 +175,11 @@ std::vector<std::string> TrialSampler::Overrides(const nlohmann::ordered_json& v
   number("link.baud", "link_baud");
   number("link.loss_rate", "link_loss_rate");
   number("timing.compute.camera_latency_s", "camera_latency_s");
+  number("pilot.model.path_length_m", "pilot_path_length_m");
+  number("pilot.model.turniness", "pilot_turniness");
+  number("pilot.model.speed_mps", "pilot_speed_mps");
+  number("pilot.model.altitude_min_m", "pilot_altitude_min_m");
+  number("pilot.model.altitude_max_m", "pilot_altitude_max_m");
   if (Varies(values, "fault")) set("faults", FaultOverride(values));
   if (Varies(values, "world") || Varies(values, "world_seed")) {
     const std::string file = Varies(values, "world") ? values["world"].get<std::string>() : std::string();

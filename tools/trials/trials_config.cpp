@@ -11,15 +11,17 @@
 namespace boomerang::tools::trials {
 
 const std::vector<std::string>& TrialVariableNames() {
-  static const std::vector<std::string> names = {"wind_speed_mps",     "wind_direction_deg", "gust_w20_mps",
-                                                 "jammer_distance_m",  "jammer_bearing_deg", "cruise_altitude_m",
-                                                 "route_rotation_deg", "sensor_noise_scale", "sensor_bias_scale",
-                                                 "camera_focal_error", "camera_cx_error_px", "camera_cy_error_px",
-                                                 "brightness",         "contrast",           "world",
-                                                 "world_seed",         "compute_scale",      "link_baud",
-                                                 "link_loss_rate",     "camera_latency_s",   "fault",
-                                                 "fault_motor",        "fault_axis",         "fault_start_s",
-                                                 "fault_duration_s",   "fault_severity"};
+  static const std::vector<std::string> names = {"wind_speed_mps",      "wind_direction_deg", "gust_w20_mps",
+                                                 "jammer_distance_m",   "jammer_bearing_deg", "cruise_altitude_m",
+                                                 "route_rotation_deg",  "sensor_noise_scale", "sensor_bias_scale",
+                                                 "camera_focal_error",  "camera_cx_error_px", "camera_cy_error_px",
+                                                 "brightness",          "contrast",           "world",
+                                                 "world_seed",          "compute_scale",      "link_baud",
+                                                 "link_loss_rate",      "camera_latency_s",   "fault",
+                                                 "fault_motor",         "fault_axis",         "fault_start_s",
+                                                 "fault_duration_s",    "fault_severity",     "pilot_path_length_m",
+                                                 "pilot_turniness",     "pilot_speed_mps",    "pilot_altitude_min_m",
+                                                 "pilot_altitude_max_m"};
   return names;
 }
 
@@ -43,6 +45,12 @@ const char* KeyOf(const std::string& name) {
   if (name == "link_baud") return "link.baud";
   if (name == "link_loss_rate") return "link.loss_rate";
   if (name == "camera_latency_s") return "timing.compute.camera_latency_s";
+  // The synthetic pilot (pilot.md): meaningful with pilot.model.enabled.
+  if (name == "pilot_path_length_m") return "pilot.model.path_length_m";
+  if (name == "pilot_turniness") return "pilot.model.turniness";
+  if (name == "pilot_speed_mps") return "pilot.model.speed_mps";
+  if (name == "pilot_altitude_min_m") return "pilot.model.altitude_min_m";
+  if (name == "pilot_altitude_max_m") return "pilot.model.altitude_max_m";
   return nullptr;
 }
 

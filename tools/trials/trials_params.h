@@ -44,7 +44,10 @@ struct TrialsParams {
 //   camera_latency_s; one injected fault (docs/faults.md; it replaces the scenario's
 //   `faults`): fault (a list of component.type, e.g. gyro.bias), fault_motor (a motor
 //   fault's motor: whole numbers), fault_axis (a list of all, x, y, z: a three-axis
-//   sensor's), fault_start_s, fault_duration_s (unvaried: the fault lasts), fault_severity.
+//   sensor's), fault_start_s, fault_duration_s (unvaried: the fault lasts), fault_severity;
+//   the synthetic pilot's (pilot.model.enabled; docs/pilot.md): pilot_path_length_m,
+//   pilot_turniness, pilot_speed_mps, pilot_altitude_min_m, pilot_altitude_max_m (keep
+//   the two altitude ranges apart: a trial whose minimum is above its maximum is an error).
 const std::vector<std::string>& TrialVariableNames();
 // The variables whose values are texts (world files, fault kinds, axes), not numbers.
 bool IsTextVariable(const std::string& name);

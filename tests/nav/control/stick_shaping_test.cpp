@@ -29,3 +29,16 @@ TEST_CASE("Stick shaping: a deadband at the centre, full deflection kept, expo i
   linear.expo = 0.0;
   CHECK(ShapeStick(0.37, linear) == Approx(0.37));
 }
+
+TEST_CASE("UnshapeStick inverts ShapeStick", "[control][manual]") {
+  for (const boomerang::nav::StickShapingParams& p :
+       {boomerang::nav::StickShapingParams{}, boomerang::nav::StickShapingParams{0.1, 0.0},
+        boomerang::nav::StickShapingParams{0.0, 1.0}}) {
+    for (double c = -1.0; c <= 1.0; c += 0.01) {
+      const double v = boomerang::nav::UnshapeStick(c, p);
+      CHECK(std::abs(v) <= 1.0);
+      CHECK(boomerang::nav::ShapeStick(v, p) == Approx(c).margin(1e-12));
+    }
+    CHECK(boomerang::nav::UnshapeStick(0.0, p) == 0.0);
+  }
+}
