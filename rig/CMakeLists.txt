@@ -25,7 +25,7 @@ endif()
 # The pilots: stick timelines (CSV, read when a scenario is loaded) and the synthetic
 # pilot's planner (a timeline of its own, made when a trial starts).
 boomerang_library(boomerang_pilot
-  SOURCES pilot/stick_timeline.cpp pilot/pilot_model.cpp
+  SOURCES pilot/stick_timeline.cpp pilot/pilot_model.cpp pilot/gamepad.cpp
   LINKS boomerang_base boomerang_nav_control Eigen3::Eigen)
 
 # Scenario files -> Params (the only place YAML meets the modules' Params). It uses the

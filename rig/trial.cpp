@@ -119,12 +119,13 @@ struct Trial::Impl {
       delayed_camera_topic = std::make_unique<Topic<msgs::Image>>(
           topics::kCamera, LatencyTicks(msgs::FromSeconds(s.timing.compute.camera_latency_s), clock.tick_ns()), 64);
     }
-    if (s.stick_timeline) pilot = std::make_unique<ScriptedPilot>(s.stick_timeline, s.pilot.interpolation);
+    if (s.stick_timeline) pilot = std::make_shared<ScriptedPilot>(s.stick_timeline, s.pilot.interpolation);
     if (s.pilot.model.enabled) {
-      pilot = std::make_unique<ScriptedPilot>(
+      pilot = std::make_shared<ScriptedPilot>(
           std::make_shared<const StickTimeline>(StickTimeline::FromRows(pilot_plan.rows)), StickInterpolation::kLinear);
       result.pilot_rows = pilot_plan.rows;
     }
+    if (options.transmitter) pilot = options.transmitter;
     if (camera) timing.Reserve(static_cast<std::size_t>(s.duration_s * (two ? 300.0 : s.camera.params.rate_hz)) + 1);
   }
 
@@ -570,7 +571,7 @@ struct Trial::Impl {
   TimingLog timing;
   // Two computers only (timing.profile pc or jetson_tx2).
   std::unique_ptr<TwoComputers> two;
-  std::unique_ptr<ScriptedPilot> pilot;  // the scenario's, if it has one
+  std::shared_ptr<Transmitter> pilot;  // the scenario's or the caller's, if there is one
   std::unique_ptr<physics::Imu> companion_imu;
   std::unique_ptr<Topic<msgs::ImuSample>> companion_imu_topic;
   std::unique_ptr<Topic<msgs::Image>> delayed_camera_topic;
@@ -599,6 +600,7 @@ Trial::Trial(const Scenario& scenario, std::uint64_t seed, TrialOptions options)
 Trial::~Trial() = default;
 
 bool Trial::Step() { return impl_->Step(); }
+msgs::TimeNs Trial::now() const { return impl_->clock.now(); }
 TrialResult Trial::Finish() { return impl_->Finish(); }
 
 TrialResult Trial::Run() {

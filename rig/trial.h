@@ -13,6 +13,7 @@
 #include "rig/ending.h"
 #include "rig/faults/fault_injector.h"
 #include "rig/pilot/stick_timeline.h"
+#include "rig/pilot/transmitter.h"
 #include "rig/scenario.h"
 #include "rig/timing_log.h"
 #include "rig/trajectory_recorder.h"
@@ -54,6 +55,9 @@ struct TrialOptions {
   // where to save the nav's map at the end. Empty: none.
   std::string map_in;
   std::string map_out;
+  // A pilot from outside the scenario (a gamepad, rig/pilot/gamepad.h), in place of the
+  // scenario's `pilot:`; asked once per RC frame. Null: the scenario's.
+  std::shared_ptr<Transmitter> transmitter;
 };
 
 class Trial {
@@ -66,8 +70,10 @@ class Trial {
   // Runs to the end (landed, crashed, aborted or the time limit).
   TrialResult Run();
 
-  // One tick; false once the trial has ended. For benchmarks and tests.
+  // One tick; false once the trial has ended. For benchmarks, tests and live flying.
   bool Step();
+  // The sim time of the last tick.
+  msgs::TimeNs now() const;
   TrialResult Finish();
 
  private:

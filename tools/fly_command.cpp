@@ -1,10 +1,13 @@
 #include "tools/fly_command.h"
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <thread>
 
 #include "rig/config/scenario_config.h"
 #include "rig/flight_outputs.h"
+#include "rig/pilot/gamepad.h"
 #include "rig/trial.h"
 
 namespace boomerang::tools {
@@ -19,8 +22,28 @@ int RunFly(const FlyOptions& o) {
     std::filesystem::create_directories(o.out_dir);
     options.video_path = o.out_dir + "/camera.mp4";
   }
+  std::shared_ptr<rig::GamepadPilot> gamepad;
+  if (!o.gamepad.empty()) {
+    gamepad = rig::GamepadPilot::Open(o.gamepad);
+    options.transmitter = gamepad;
+  }
   rig::Trial trial(scenario, seed, options);
-  const rig::TrialResult result = trial.Run();
+  if (o.realtime || (gamepad && gamepad->live())) {  // a hand on a device needs the wall clock
+    // Sim time never runs ahead of the wall clock (checked every 10 ms of sim time); a
+    // slow machine simply runs slower. What is simulated does not depend on it.
+    const auto start = std::chrono::steady_clock::now();
+    msgs::TimeNs paced = 0;
+    while (trial.Step()) {
+      if (trial.now() - paced < 10'000'000) continue;
+      paced = trial.now();
+      std::this_thread::sleep_until(start + std::chrono::nanoseconds(paced));
+    }
+  } else {
+    while (trial.Step()) {
+    }
+  }
+  rig::TrialResult result = trial.Finish();
+  if (gamepad) result.pilot_rows = gamepad->flown();
   rig::WriteFlightOutputs(o.out_dir, scenario, result);
   if (!o.quiet) {
     std::printf("%s seed %llu: %s after %.2f s (%s), home error %.2f m, state_hash %s\n", result.scenario.c_str(),

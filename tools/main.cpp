@@ -76,6 +76,10 @@ int main(int argc, char** argv) {
   fly_cmd->add_flag("--video", fly.video, "write the camera stream to DIR/camera.mp4 (AVI where no MP4 encoder)");
   fly_cmd->add_option("--map-in", fly.map_in, "start with this ground map (from --map-out of an earlier flight)");
   fly_cmd->add_option("--map-out", fly.map_out, "save the nav's ground map to this file at the end");
+  fly_cmd->add_flag("--realtime", fly.realtime, "pace sim time to the wall clock (the outputs do not change)");
+  fly_cmd->add_option("--gamepad", fly.gamepad,
+                      "fly a gamepad's sticks: /dev/input/jsN, or a file of its recorded js_event records; "
+                      "writes what was flown as DIR/pilot.csv (pilot.md)");
 
   CLI::App* bench = app.add_subcommand("bench", "benchmarks (print JSON)");
   bench->require_subcommand(1);

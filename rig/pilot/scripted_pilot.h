@@ -7,16 +7,17 @@
 
 #include "rig/base/msgs/sensors.h"
 #include "rig/pilot/stick_timeline.h"
+#include "rig/pilot/transmitter.h"
 
 namespace boomerang::rig {
 
-class ScriptedPilot {
+class ScriptedPilot : public Transmitter {
  public:
   ScriptedPilot(std::shared_ptr<const StickTimeline> timeline, StickInterpolation interpolation)
       : timeline_(std::move(timeline)), interpolation_(interpolation) {}
 
   // What the transmitter sends at t (t_sample and link_ok are the radio's).
-  msgs::RcFrame Transmit(msgs::TimeNs t) const {
+  msgs::RcFrame Transmit(msgs::TimeNs t) override {
     if (t > timeline_->end()) return msgs::RcFrame{};  // let go: auto, centred
     return timeline_->At(t, interpolation_);
   }

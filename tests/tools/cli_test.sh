@@ -60,6 +60,16 @@ pilot_bad "a time that goes back" "sticks.csv:3: column 't_ns': 5 is not after t
   "${HDR}10,0,0,0,0,altitude,0\n5,0,0,0,0,altitude,0\n"
 pilot_bad "a stick out of range" "sticks.csv:2: column 'pitch': '1.5' is out of range" "${HDR}0,0,1.5,0,0,altitude,0\n"
 pilot_bad "an unknown mode" "sticks.csv:2: column 'mode': unknown mode 'acro'" "${HDR}0,0,0,0,0,acro,0\n"
+expect_bad "a gamepad that is not there" "/dev/input/js_none: cannot open the gamepad" \
+  fly "$M" --out "$W/o" --set "pilot.timeline=''" --gamepad /dev/input/js_none
+
+# --realtime paces sim time to the wall clock; what is simulated is the same.
+"$B" fly "$H" --out "$W/plain" --seed 3 --set duration_s=2 --quiet
+t_start=$(date +%s%N)
+"$B" fly "$H" --out "$W/rt" --seed 3 --set duration_s=2 --quiet --realtime
+wall_ms=$(( ($(date +%s%N) - t_start) / 1000000 ))
+if (( wall_ms >= 1900 )) && cmp -s "$W/plain/trajectory.csv" "$W/rt/trajectory.csv"; then echo "ok    --realtime: ${wall_ms} ms for 2 s, the same bytes"
+else echo "FAIL  --realtime: ${wall_ms} ms for 2 s of sim, or other bytes"; fails=$((fails+1)); fi
 
 if "$B" fly "$H" --out "$W/a" --seed 3 --set duration_s=12 --quiet && "$B" fly "$H" --out "$W/b" --seed 3 --set duration_s=12 --quiet; then
   for f in summary.json trajectory.csv trajectory.png events.jsonl; do
