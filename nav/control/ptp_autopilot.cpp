@@ -69,15 +69,20 @@ void PtpAutopilot::SetDestination(const Eigen::Vector3d& p_W) {
   Reset();
 }
 
-msgs::AttitudeHeightCommand PtpAutopilot::Update(const msgs::NavEstimate& est, msgs::TimeNs t) {
-  const PtpAutopilotParams& p = params_;
+msgs::AttitudeHeightCommand PtpAutopilot::StartCommand(const msgs::NavEstimate& est, msgs::TimeNs t) {
   if (latch_yaw_) {
-    yaw_sp_ = p.yaw_mode == PtpYawMode::kFixed ? p.yaw_rad : YawZyx(est.q_WB);
+    yaw_sp_ = params_.yaw_mode == PtpYawMode::kFixed ? params_.yaw_rad : YawZyx(est.q_WB);
     latch_yaw_ = false;
   }
   msgs::AttitudeHeightCommand cmd;
   cmd.t_sample = t;
   cmd.yaw = WrapAngle(yaw_sp_);
+  return cmd;
+}
+
+msgs::AttitudeHeightCommand PtpAutopilot::Update(const msgs::NavEstimate& est, msgs::TimeNs t) {
+  const PtpAutopilotParams& p = params_;
+  msgs::AttitudeHeightCommand cmd = StartCommand(est, t);
   cmd.height_m = has_destination_ ? destination_.z() : est.p_WB.z();
   if (!has_destination_ || !est.position_valid) {
     // Nothing to steer by: fly level and restart the cascades cleanly once it comes back.
@@ -108,13 +113,7 @@ void PtpAutopilot::HoldAt(const Eigen::Vector3d& p_W) {
 
 msgs::AttitudeHeightCommand PtpAutopilot::UpdateSpeed(const Eigen::Vector2d& v_sp_W, const msgs::NavEstimate& est,
                                                       msgs::TimeNs t) {
-  if (latch_yaw_) {
-    yaw_sp_ = params_.yaw_mode == PtpYawMode::kFixed ? params_.yaw_rad : YawZyx(est.q_WB);
-    latch_yaw_ = false;
-  }
-  msgs::AttitudeHeightCommand cmd;
-  cmd.t_sample = t;
-  cmd.yaw = WrapAngle(yaw_sp_);
+  msgs::AttitudeHeightCommand cmd = StartCommand(est, t);
   cmd.height_m = est.p_WB.z();
   has_destination_ = false;  // a destination, when one comes, starts its position loops afresh
   x_position_.Reset();

@@ -56,6 +56,8 @@ class PtpAutopilot {
   double dt() const { return dt_; }
 
  private:
+  // A command stamped t with the held yaw (latched from the estimate when due).
+  msgs::AttitudeHeightCommand StartCommand(const msgs::NavEstimate& est, msgs::TimeNs t);
   // The speed and acceleration loops: v_sp (ENU m/s) to cmd's roll and pitch.
   void FlySpeed(const Eigen::Vector2d& v_sp, const msgs::NavEstimate& est, msgs::AttitudeHeightCommand* cmd);
 
