@@ -68,6 +68,7 @@ void FlightStack::OnVehicleStatus(const msgs::VehicleStatus& status) {
   last_status_t_ = status.t_sample;
   rc_link_ = status.rc_link_ok;
   return_switch_ = status.return_home_switch;
+  fc_failing_motor_ = status.motor_failing ? status.failing_motor : -1;
   thrust_from_status_ = true;
   status_thrust_ratio_ = status.thrust_ratio;
 }
@@ -207,7 +208,7 @@ void FlightStack::JudgeHealth(msgs::TimeNs t) {
   in.gps_refusals = c.gps_position_rejected + c.gps_resets;
   in.odometry_refusals = c.velocity2d_rejected;
   in.mag_refusals = c.mag_rejected;
-  in.motor_failing = motor_monitor_.failing();
+  in.motor_failing = FailingMotor() >= 0;
   flying_ = in.flying;
   if (health_.Update(in)) {
     const msgs::NavHealth& h = health_.status();
@@ -295,13 +296,13 @@ void FlightStack::GuardFaults(msgs::TimeNs t) {
     critical_failing_since_ = -1;
     return;
   }
-  if (motor_monitor_.failing()) {
+  if (FailingMotor() >= 0) {
     fault_landing_ = true;
     autopilot_.SetMaxTilt(std::min(params_.gains.autopilot.max_tilt_rad, p.motor_max_tilt_deg * kRadPerDeg));
-    mission_.LandShort(estimate_, t,
-                       "motor failsafe: motor " + std::to_string(motor_monitor_.failing_motor()) +
-                           " not giving its thrust; landing in place",
-                       msgs::LandingReason::kMotor);
+    mission_.LandShort(
+        estimate_, t,
+        "motor failsafe: motor " + std::to_string(FailingMotor()) + " not giving its thrust; landing in place",
+        msgs::LandingReason::kMotor);
     return;
   }
   // On a companion the barometer comes over the link with the flight controller's status:

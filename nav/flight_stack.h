@@ -96,6 +96,9 @@ class FlightStack {
   void GuardHeadway(msgs::TimeNs t);
   // The integrity monitor's step; its changes of state are notes in the mission's events.
   void JudgeHealth(msgs::TimeNs t);
+  // The motor failing, by this stack's monitor (one stack) or the flight controller's
+  // (two computers: /drone/status/drone); -1 for none.
+  int FailingMotor() const { return motor_monitor_.failing() ? motor_monitor_.failing_motor() : fc_failing_motor_; }
   // The pilot flies (a manual mission state): the sticks to control_, in the mode the
   // mission is in (stabilized and altitude here as on the flight controller, position on
   // the estimate).
@@ -134,6 +137,7 @@ class FlightStack {
   msgs::RcFrame rc_;                                    // the last frame the receiver heard
   msgs::NavState manual_mode_ = msgs::NavState::kIdle;  // the manual mode flown last (kIdle: none)
   bool thrust_from_status_ = false;                     // a flight controller reports the thrust (two computers)
+  int fc_failing_motor_ = -1;                           // the motor the flight controller's monitor says fails, -1 none
   double status_thrust_ratio_ = 0.0;
   msgs::TimeNs last_status_t_ = -1;  // the flight controller's last status (two computers)
   msgs::TimeNs initialized_at_ = -1;

@@ -13,6 +13,7 @@ namespace wire = link::wire;
 nav::FlightControllerParams FcParams(const Scenario& s) {
   nav::FlightControllerParams p = s.flight_controller;
   p.stabiliser = s.nav.gains.stabiliser;  // the FC runs the scenario's gain profile
+  p.motors = s.nav.motors;                // and the scenario's motor monitor
   return p;
 }
 }  // namespace

@@ -23,7 +23,8 @@ FlightController::FlightController(const FlightControllerParams& params)
       height_(params_.height),
       failsafe_(params_.failsafe),
       stabiliser_(params_.stabiliser),
-      manual_(params_.manual) {}
+      manual_(params_.manual),
+      motor_monitor_(params_.motors) {}
 
 void FlightController::OnImu(const msgs::ImuSample& imu) {
   latest_t_ = std::max(latest_t_, imu.t_sample);
@@ -81,7 +82,7 @@ const msgs::MotorCommand& FlightController::RunStabiliser(msgs::TimeNs t) {
   if (pilot) {
     FlyPilot(t);
     motors_ = stabiliser_.Update(estimate_, flown_, t);
-    thrust_ratio_ = ThrustOverHover(motors_.power, params_.stabiliser.hover_power);
+    Flown();
     return motors_;
   }
   manual_mode_ = msgs::ManualMode::kAuto;
@@ -110,8 +111,14 @@ const msgs::MotorCommand& FlightController::RunStabiliser(msgs::TimeNs t) {
     flown_ = fs.command;
   }
   motors_ = stabiliser_.Update(estimate_, flown_, t);
-  thrust_ratio_ = ThrustOverHover(motors_.power, params_.stabiliser.hover_power);
+  Flown();
   return motors_;
+}
+
+void FlightController::Flown() {
+  thrust_ratio_ = ThrustOverHover(motors_.power, params_.stabiliser.hover_power);
+  const bool flying = thrust_ratio_ > 0.0 && height_.height_m() > params_.failsafe.touchdown_height_m;
+  motor_monitor_.Observe(motors_, flying);
 }
 
 void FlightController::FlyPilot(msgs::TimeNs t) {
@@ -138,6 +145,8 @@ msgs::VehicleStatus FlightController::Status(msgs::TimeNs t) const {
   s.rc_link_ok = rc_.link_ok;
   s.return_home_switch = rc_.return_home_switch;
   s.command_failsafe = failsafe_.state() != CommandFailsafeState::kNominal;
+  s.motor_failing = motor_monitor_.failing();
+  s.failing_motor = motor_monitor_.failing_motor();
   s.thrust_ratio = thrust_ratio_;
   return s;
 }

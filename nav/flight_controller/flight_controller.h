@@ -24,6 +24,7 @@
 #include "nav/flight_controller/command_failsafe.h"
 #include "nav/flight_controller/flight_controller_params.h"
 #include "nav/flight_controller/height_filter.h"
+#include "nav/integrity/motor_monitor.h"
 #include "rig/base/msgs/control.h"
 #include "rig/base/msgs/estimate.h"
 #include "rig/base/msgs/sensors.h"
@@ -71,6 +72,7 @@ class FlightController {
   // The pilot flew the last RunStabiliser's command (stabilized or altitude, on the FC).
   bool pilot_flies() const { return manual_mode_ != msgs::ManualMode::kAuto; }
   bool armed() const { return armed_; }
+  const MotorMonitor& motor_monitor() const { return motor_monitor_; }
   double thrust_ratio() const { return thrust_ratio_; }
 
   const MahonyAhrs& ahrs() const { return ahrs_; }
@@ -80,6 +82,8 @@ class FlightController {
 
  private:
   void Disarmed();
+  // The command just computed: its thrust ratio, and the motor monitor's step.
+  void Flown();
   // Stabilized or altitude, on the FC's own estimate: the pilot's sticks to flown_.
   void FlyPilot(msgs::TimeNs t);
 
@@ -89,6 +93,7 @@ class FlightController {
   CommandFailsafe failsafe_;
   Stabiliser stabiliser_;
   ManualControl manual_;
+  MotorMonitor motor_monitor_;                              // on the stabiliser's commands, in the air
   msgs::ManualMode manual_mode_ = msgs::ManualMode::kAuto;  // the mode the pilot flew last; kAuto: none
   msgs::NavState companion_state_ = msgs::NavState::kIdle;
   msgs::NavEstimate estimate_;

@@ -6,6 +6,7 @@
 #include "nav/flight_controller/ahrs_params.h"
 #include "nav/flight_controller/command_failsafe_params.h"
 #include "nav/flight_controller/height_filter_params.h"
+#include "nav/integrity/motor_monitor_params.h"
 #include "rig/base/params.h"
 
 namespace boomerang::nav {
@@ -21,6 +22,9 @@ struct FlightControllerParams {
   // The stabilized and altitude modes: the scenario's `control.manual:` (the same
   // sticks as the companion's position mode), copied in by the rig; no key here.
   ManualControlParams manual;
+  // The motor monitor on the FC's own stabiliser commands: the scenario's `nav.motors:`,
+  // copied in by the rig (one monitor configuration); no key here.
+  MotorMonitorParams motors;
 
   // The YAML's `flight_controller:` mapping.
   template <class Archive>

@@ -19,7 +19,8 @@ inline constexpr int kQuaternionBytes = 4 * kFloat64Bytes;  // geometry_msgs/Qua
 inline constexpr int kControlBytes = kQuaternionBytes + kFloat32Bytes + 1;  // 37
 
 // /drone/status/drone, FC -> companion (VehicleStatus): state uint8 + flags uint8 (rc_link_ok,
-// return_home_switch, command_failsafe) + thrust uint8 (percent of hover, 0..255).
+// return_home_switch, command_failsafe, motor_failing, and the failing motor in bits 4-5)
+// + thrust uint8 (percent of hover, 0..255).
 inline constexpr int kVehicleStatusBytes = 3;
 
 // /drone/status/ros, companion -> FC (NavStatus): the mission mode, std_msgs/UInt8 as in

@@ -61,7 +61,11 @@ struct VehicleStatus {
   bool rc_link_ok = false;
   bool return_home_switch = false;
   bool command_failsafe = false;  // no valid /drone/control for the configured time
-  double thrust_ratio = 0.0;      // collective thrust over the hover thrust
+  // The FC's motor monitor (nav/integrity/motor_monitor.h, on its own stabiliser's
+  // commands): a motor not giving its thrust, and which (-1: none).
+  bool motor_failing = false;
+  int failing_motor = -1;
+  double thrust_ratio = 0.0;  // collective thrust over the hover thrust
 };
 
 // The nav's judgement of its own estimate (nav/integrity/nav_health.h).
