@@ -251,29 +251,11 @@ TEST_CASE("A stuck barometer is caught, left out of the filter, and the drone la
   CHECK(r.ending.from_decision_m < 10.0);
 }
 
-TEST_CASE("A motor that lost 40 % of its thrust is caught and the drone lands in place", "[mission][autzen][faults]") {
-  if (!HaveAutzen()) BOOMERANG_SKIP("the Autzen data pack is not on the data search path");
+namespace {
+// 40 % of motor 1's thrust gone at 60 s: caught within 4 s, named, landed where it was.
+void CheckWeakMotorCaught(const std::string& scenario) {
   const rig::TrialResult r =
-      Fly("return_home_autzen", 1,
-          {"faults=[{component: motor, type: thrust_loss, motor: 1, severity: 0.4, start_s: 60}]"});
-  INFO("outcome " << r.outcome << " (" << r.outcome_reason << "), metrics " << r.metrics.dump());
-  REQUIRE(r.faults.size() == 1);
-  CHECK(r.faults[0].detected_by == "nav health: motor failing");
-  CHECK(r.faults[0].detected_at_s - 60.0 < 4.0);
-  CHECK(r.outcome == "landed");
-  CHECK(r.ending.kind == "short");
-  CHECK(r.ending.reason == "motor");
-  CHECK(r.ending.from_decision_m < 20.0);
-}
-
-// On the two computers the stabiliser runs on the flight controller: its own motor
-// monitor reports the failing motor in /drone/status/drone, and the companion lands.
-TEST_CASE("On two computers the flight controller's motor monitor catches a weak motor and the drone lands in place",
-          "[mission][autzen][faults][two_computers]") {
-  if (!HaveAutzen()) BOOMERANG_SKIP("the Autzen data pack is not on the data search path");
-  const rig::TrialResult r =
-      Fly("return_home_autzen_jetson", 1,
-          {"faults=[{component: motor, type: thrust_loss, motor: 1, severity: 0.4, start_s: 60}]"});
+      Fly(scenario, 1, {"faults=[{component: motor, type: thrust_loss, motor: 1, severity: 0.4, start_s: 60}]"});
   INFO("outcome " << r.outcome << " (" << r.outcome_reason << "), metrics " << r.metrics.dump());
   REQUIRE(r.faults.size() == 1);
   CHECK(r.faults[0].detected_by == "nav health: motor failing");
@@ -285,6 +267,20 @@ TEST_CASE("On two computers the flight controller's motor monitor catches a weak
   CHECK(r.ending.kind == "short");
   CHECK(r.ending.reason == "motor");
   CHECK(r.ending.from_decision_m < 20.0);
+}
+}  // namespace
+
+TEST_CASE("A motor that lost 40 % of its thrust is caught and the drone lands in place", "[mission][autzen][faults]") {
+  if (!HaveAutzen()) BOOMERANG_SKIP("the Autzen data pack is not on the data search path");
+  CheckWeakMotorCaught("return_home_autzen");
+}
+
+// On the two computers the stabiliser runs on the flight controller: its own motor
+// monitor reports the failing motor in /drone/status/drone, and the companion lands.
+TEST_CASE("On two computers the flight controller's motor monitor catches a weak motor and the drone lands in place",
+          "[mission][autzen][faults][two_computers]") {
+  if (!HaveAutzen()) BOOMERANG_SKIP("the Autzen data pack is not on the data search path");
+  CheckWeakMotorCaught("return_home_autzen_jetson");
 }
 
 TEST_CASE("A frozen camera's frames are refused, the monitor names it, and nothing flies away",
