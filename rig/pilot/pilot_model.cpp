@@ -104,9 +104,10 @@ PilotPlan PlanPilotFlight(const PilotModelParams& m, const nav::ManualControlPar
   std::vector<Intent> intents;
   Pose pose{home_W, home_yaw_rad};
   double t = 0.0, z = 0.0;
-  const auto add = [&](Intent i) {
-    i.t = t;
-    intents.push_back(i);
+  // The pilot means to hold these sticks from at_s on.
+  const auto intend = [&](double at_s, double pitch, double yaw, double throttle,
+                          msgs::ManualMode mode = msgs::ManualMode::kPosition) {
+    intents.push_back({at_s, pitch, yaw, throttle, mode});
   };
   const auto track = [&](double v, double w, double s) {  // the planned track, a point a second
     for (double k = 1.0; k <= s; k += 1.0) plan.path_W.push_back(Fly(pose, v, w, k).p);
@@ -115,22 +116,22 @@ PilotPlan PlanPilotFlight(const PilotModelParams& m, const nav::ManualControlPar
 
   // The take-off.
   plan.path_W.push_back(pose.p);
-  add({0, 0, 0, 0, msgs::ManualMode::kAltitude});
+  intend(t, 0, 0, 0, msgs::ManualMode::kAltitude);
   t = 2.0;
-  add({0, 0, 0, 1.0, msgs::ManualMode::kAltitude});
+  intend(t, 0, 0, 1.0, msgs::ManualMode::kAltitude);
   t += kTakeoffHeightM / manual.max_climb_mps;
-  add({0, 0, 0, 0, msgs::ManualMode::kAltitude});
+  intend(t, 0, 0, 0, msgs::ManualMode::kAltitude);
   t += 1.0;
-  add({0, 0, 0, 0, msgs::ManualMode::kPosition});
+  intend(t, 0, 0, 0);
   z = rng.Uniform(m.altitude_min_m, m.altitude_max_m);
-  add({0, 0, 0, 1.0, msgs::ManualMode::kPosition});
+  intend(t, 0, 0, 1.0);
   t += (z - kTakeoffHeightM) / manual.max_climb_mps;
-  add({0, 0, 0, 0, msgs::ManualMode::kPosition});
+  intend(t, 0, 0, 0);
   t += 1.0;
 
-  double flown = 0.0, v = m.speed_mps;
+  double flown = 0.0, pitch = 0.0;
   while (flown < m.path_length_m) {
-    v = rng.Uniform(0.6, 1.0) * m.speed_mps;
+    const double v = rng.Uniform(0.6, 1.0) * m.speed_mps;
     const double length = std::min(rng.Uniform(m.leg_min_m, m.leg_max_m), m.path_length_m - flown);
     double turn = std::clamp(rng.Normal() * m.turniness * kPi / 2.0, -150.0 * kDegToRad, 150.0 * kDegToRad);
     // A turn of `turn` at the turn rate, then straight for the rest of the leg.
@@ -149,9 +150,9 @@ PilotPlan PlanPilotFlight(const PilotModelParams& m, const nav::ManualControlPar
       }
     }
     const std::vector<Piece> leg = pieces(turn);
-    const double pitch = nav::UnshapeStick(v / manual.max_speed_mps, manual.sticks);
+    pitch = nav::UnshapeStick(v / manual.max_speed_mps, manual.sticks);
     if (leg[0].s > 0.0) {
-      add({0, pitch, yaw_stick(leg[0].w), 0.0});
+      intend(t, pitch, yaw_stick(leg[0].w), 0.0);
       track(v, leg[0].w, leg[0].s);
       t += leg[0].s;
     }
@@ -164,13 +165,8 @@ PilotPlan PlanPilotFlight(const PilotModelParams& m, const nav::ManualControlPar
       throttle = climb_stick(rate);
       z += rate * change_s;
     }
-    add({0, pitch, 0.0, throttle});
-    if (change_s > 0.0 && change_s < leg[1].s) {
-      const double before = t;
-      t += change_s;
-      add({0, pitch, 0.0, 0.0});
-      t = before;
-    }
+    intend(t, pitch, 0.0, throttle);
+    if (change_s > 0.0 && change_s < leg[1].s) intend(t + change_s, pitch, 0.0, 0.0);
     track(v, 0.0, leg[1].s);
     t += leg[1].s;
     flown += v * (leg[0].s + leg[1].s);  // a turn longer than the drawn leg is flown whole
@@ -180,7 +176,7 @@ PilotPlan PlanPilotFlight(const PilotModelParams& m, const nav::ManualControlPar
       const double w = std::copysign(std::min(v / r, manual.max_yaw_rate_radps), rng.Uniform01() - 0.5);
       const double loop_s = 2.0 * kPi / std::abs(w);
       if (flown + v * loop_s <= m.path_length_m && StaysInside(pose, v, {{w, loop_s}}, m)) {
-        add({0, pitch, yaw_stick(w), 0.0});
+        intend(t, pitch, yaw_stick(w), 0.0);
         track(v, w, loop_s);
         t += loop_s;
         flown += v * loop_s;
@@ -190,9 +186,9 @@ PilotPlan PlanPilotFlight(const PilotModelParams& m, const nav::ManualControlPar
   }
   plan.path_end_s = t;
   // On along the last leg, then let go, then hand over.
-  add({0, nav::UnshapeStick(v / manual.max_speed_mps, manual.sticks), 0.0, 0.0});
+  intend(t, pitch, 0.0, 0.0);
   t += kFlyOnS;
-  add({0, 0, 0, 0});
+  intend(t, 0, 0, 0);
   const double end_s = plan.path_end_s + kHandOverS;
 
   // The human: each move late by the reaction lag, a tremor on roll and pitch, sampled.
